@@ -6,7 +6,7 @@ namespace MaterialConverter.Preview
     internal interface ISwatchShader
     {
         string Model { get; }
-        /// <summary>Sets <see cref="SurfacePoint.Normal"/> (normal and bump maps) and returns the radiance, backdrop blending included.</summary>
-        Vector3 Shade(ref SurfacePoint point);
+        /// <summary>The radiance at <paramref name="point"/> (normal and bump maps applied), backdrop blending included.</summary>
+        Vector3 Shade(in SurfacePoint point);
     }
 }

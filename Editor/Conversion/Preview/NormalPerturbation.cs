@@ -6,13 +6,10 @@ namespace MaterialConverter.Preview
 {
     /// <summary>
     /// Tangent-space normal maps and height (bump) maps applied in the sphere's tangent frame. Bump heights are metres, as
-    /// Octane's bumpHeight is: the slope is the height difference over the surface distance of one UV step on a 10 cm ball.
+    /// Octane's bumpHeight is: the slope is the height gradient in UV over the surface length of one unit of UV on a 10 cm ball.
     /// </summary>
     internal sealed class NormalPerturbation
     {
-        /// <summary>The UV step of the bump's central differences: about one swatch pixel across the front half.</summary>
-        private const float k_Step = 1f / 256f;
-
         private readonly TextureSampler? m_Normal;
         private readonly float m_Strength;
         private readonly bool m_FlipGreen;
@@ -34,7 +31,8 @@ namespace MaterialConverter.Preview
             }
         }
 
-        public void Apply(ref SurfacePoint p)
+        /// <summary>The shading normal at <paramref name="p"/>: the sphere's, tilted by the normal map and then the bump map.</summary>
+        public Vector3 Normal(in SurfacePoint p)
         {
             var n = p.GeometricNormal;
             if (m_Normal != null && !m_Normal.IsPlaceholder)
@@ -47,18 +45,17 @@ namespace MaterialConverter.Preview
             }
             if (m_Bump != null && !m_Bump.IsPlaceholder)
             {
-                var du = (m_Bump.Scalar(p.U + k_Step, p.V) - m_Bump.Scalar(p.U - k_Step, p.V)) / (2 * k_Step);
-                var dv = (m_Bump.Scalar(p.U, p.V + k_Step) - m_Bump.Scalar(p.U, p.V - k_Step)) / (2 * k_Step);
+                var slope = m_Bump.Slope(p.U, p.V);
                 // Surface length of one unit of u (half a turn of longitude) and of v (half a turn of latitude).
                 var lengthU = SwatchScene.SphereRadiusMetres * MathF.PI * Math.Max(p.CosLatitude, 0.05f);
                 var lengthV = SwatchScene.SphereRadiusMetres * MathF.PI;
-                var gradient = p.Tangent * (du * m_BumpHeight / lengthU) + p.Bitangent * (dv * m_BumpHeight / lengthV);
+                var gradient = p.Tangent * (slope.X * m_BumpHeight / lengthU) + p.Bitangent * (slope.Y * m_BumpHeight / lengthV);
                 n = Vector3.Normalize(n - gradient);
             }
             // A perturbed normal facing away from the camera would shade black: bend it back to the silhouette.
             var nv = Vector3.Dot(n, p.View);
             if (nv < 0.01f) n = Vector3.Normalize(n + p.View * (0.01f - nv));
-            p.Normal = n;
+            return n;
         }
     }
 }

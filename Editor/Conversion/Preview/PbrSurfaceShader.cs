@@ -63,11 +63,10 @@ namespace MaterialConverter.Preview
 
         public string Model => m_Model.Name;
 
-        public Vector3 Shade(ref SurfacePoint p)
+        public Vector3 Shade(in SurfacePoint p)
         {
-            m_Normals.Apply(ref p);
+            var n = m_Normals.Normal(in p);
             float u = p.U, v = p.V;
-            var n = p.Normal;
             var view = p.View;
             var nv = Math.Max(Vector3.Dot(n, view), 1e-4f);
 

@@ -40,14 +40,13 @@ namespace MaterialConverter.Preview
         private bool Reflects => m_Illum >= 3 && m_Illum <= 9;
         private bool UsesFresnel => m_Illum == 5 || m_Illum == 7;
 
-        public Vector3 Shade(ref SurfacePoint p)
+        public Vector3 Shade(in SurfacePoint p)
         {
-            m_Normals.Apply(ref p);
+            var n = m_Normals.Normal(in p);
             float u = p.U, v = p.V;
-            var n = p.Normal;
             var view = p.View;
             var kd = Vector3.Max(m_Kd.Color(u, v), Vector3.Zero);
-            if (m_Illum == 0) return Blend(ref p, kd + Emission(u, v));
+            if (m_Illum == 0) return Blend(in p, kd + Emission(u, v));
 
             var diffuse = kd * SwatchScene.Irradiance(n);
             var highlight = Vector3.Zero;
@@ -75,19 +74,19 @@ namespace MaterialConverter.Preview
             {
                 var through = SwatchScene.ThroughSolid(p.Position, p.GeometricNormal, p.Ray, Math.Max(1, m_Ni.Scalar(u, v)));
                 var transmitted = through * m_Tf.Color(u, v) * (Vector3.One - Vector3.Min(ks, Vector3.One));
-                return Blend(ref p, diffuse + highlight + transmitted + Emission(u, v), dissolve);
+                return Blend(in p, diffuse + highlight + transmitted + Emission(u, v), dissolve);
             }
             if (IsGlass)
             {
                 var behind = p.Behind * m_Tf.Color(u, v);
                 return Vector3.Lerp(behind, diffuse, dissolve) + highlight + Emission(u, v);
             }
-            return Blend(ref p, diffuse + highlight + Emission(u, v), dissolve);
+            return Blend(in p, diffuse + highlight + Emission(u, v), dissolve);
         }
 
         private Vector3 Emission(float u, float v) => m_HasEmission ? Vector3.Max(m_Ke.Color(u, v), Vector3.Zero) : Vector3.Zero;
 
-        private Vector3 Blend(ref SurfacePoint p, Vector3 color, float dissolve = 1)
+        private Vector3 Blend(in SurfacePoint p, Vector3 color, float dissolve = 1)
         {
             if (dissolve >= 1) return color;
             return Vector3.Lerp(p.Behind, color, dissolve);

@@ -7,10 +7,14 @@ namespace MaterialConverter.Preview
     {
         private readonly ITextureSource m_Textures;
 
-        public PreviewContext(ITextureSource textures)
+        public PreviewContext(ITextureSource textures, SwatchOptions options)
         {
             m_Textures = textures;
+            PixelsPerUvUnit = SwatchScene.PixelsPerUvUnit(options.ClampedHeight);
         }
+
+        /// <summary>Swatch pixels per unit of UV at the sphere's centre: the finest detail a texture lookup can show.</summary>
+        public float PixelsPerUvUnit { get; }
 
         /// <summary>
         /// Whether <paramref name="texture"/> is one the resolver did not find. Both sides then draw the channel without it,

@@ -6,10 +6,8 @@ namespace MaterialConverter.Preview
     internal struct SurfacePoint
     {
         public Vector3 Position;
-        /// <summary>The sphere's own normal.</summary>
+        /// <summary>The sphere's own normal (normal and bump maps are applied by the shader).</summary>
         public Vector3 GeometricNormal;
-        /// <summary>The normal after normal and bump maps.</summary>
-        public Vector3 Normal;
         public Vector3 Tangent;
         public Vector3 Bitangent;
         /// <summary>cos(latitude): how much a step in u shrinks towards the poles.</summary>

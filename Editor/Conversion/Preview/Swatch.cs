@@ -12,14 +12,14 @@ namespace MaterialConverter.Preview
         /// <summary>The words every UI shows beside a swatch.</summary>
         public const string Caption = "Approximate preview (CPU renderer, not Octane)";
 
-        internal Swatch(int width, int height, string model)
+        internal Swatch(int width, int height, string model, float[] linear, byte[] rgba, bool[] coverage)
         {
             Width = width;
             Height = height;
             Model = model;
-            Linear = new float[width * height * 3];
-            Rgba = new byte[width * height * 4];
-            Coverage = new bool[width * height];
+            Linear = linear;
+            Rgba = rgba;
+            Coverage = coverage;
         }
 
         public int Width { get; }

@@ -6,7 +6,8 @@ namespace MaterialConverter.Preview
     /// <summary>
     /// Everything about a swatch that does not depend on the material, computed once per size and shared: which pixels
     /// see the sphere, the sphere points (frame, UVs, view) of their samples, and the backdrop behind every sample.
-    /// Pixels on the silhouette carry four sub-samples, the rest one.
+    /// Pixels on the silhouette carry four sub-samples, the rest one. Pixels that miss the sphere look the same in every
+    /// swatch, so they are drawn once here and copied.
     /// </summary>
     internal sealed class SwatchGeometry
     {
@@ -39,6 +40,27 @@ namespace MaterialConverter.Preview
             }
             FirstSample[width * height] = samples.Count;
             Samples = samples.ToArray();
+
+            var shaded = new List<int>();
+            BackgroundLinear = new float[width * height * 3];
+            BackgroundRgba = new byte[width * height * 4];
+            for (var index = 0; index < width * height; index++)
+            {
+                BackgroundRgba[index * 4 + 3] = 255;
+                var sample = Samples[FirstSample[index]];
+                if (sample.Hit || FirstSample[index + 1] - FirstSample[index] > 1)
+                {
+                    shaded.Add(index);
+                    continue;
+                }
+                for (var c = 0; c < 3; c++)
+                {
+                    var value = c == 0 ? sample.Background.X : c == 1 ? sample.Background.Y : sample.Background.Z;
+                    BackgroundLinear[index * 3 + c] = value;
+                    BackgroundRgba[index * 4 + c] = ColorMath.EncodeByte(value);
+                }
+            }
+            ShadedPixels = shaded.ToArray();
         }
 
         public int Width { get; }
@@ -48,6 +70,12 @@ namespace MaterialConverter.Preview
         /// <summary>Pixel i's samples are Samples[FirstSample[i] .. FirstSample[i + 1]).</summary>
         public int[] FirstSample { get; }
         public SwatchSample[] Samples { get; }
+        /// <summary>The pixels any of whose samples see the sphere: the only ones a shader draws.</summary>
+        public int[] ShadedPixels { get; }
+        /// <summary>Linear RGB of the pixels that miss the sphere (0 for shaded pixels), 3 floats per pixel.</summary>
+        public float[] BackgroundLinear { get; }
+        /// <summary>sRGB bytes of the pixels that miss the sphere (alpha 255 everywhere), 4 per pixel.</summary>
+        public byte[] BackgroundRgba { get; }
 
         public static SwatchGeometry For(int width, int height)
         {
@@ -80,7 +108,6 @@ namespace MaterialConverter.Preview
                 {
                     Position = position,
                     GeometricNormal = normal,
-                    Normal = normal,
                     Tangent = new Vector3(cosLon, 0, -sinLon),
                     Bitangent = new Vector3(-sinLon * sinLat, cosLat, -cosLon * sinLat),
                     CosLatitude = cosLat,

@@ -18,47 +18,48 @@ namespace MaterialConverter.Preview
         /// <summary><paramref name="surface"/> drawn with a chosen PBR model (an Octane target, or a PBR source's own model).</summary>
         public static Swatch Render(SurfaceDescription surface, PbrShadingModel model, ITextureSource textures, SwatchOptions? options = null)
         {
-            var context = new PreviewContext(textures);
-            return Draw(new PbrSurfaceShader(surface, model, context), context, options ?? new SwatchOptions());
+            options = options ?? new SwatchOptions();
+            var context = new PreviewContext(textures, options);
+            return Draw(new PbrSurfaceShader(surface, model, context), context, options);
         }
 
         /// <summary>An empirical material drawn with the MTL specification's Blinn-Phong illumination models.</summary>
         public static Swatch Render(PhongMaterial material, ITextureSource textures, SwatchOptions? options = null)
         {
-            var context = new PreviewContext(textures);
-            return Draw(new PhongSurfaceShader(material, context), context, options ?? new SwatchOptions());
+            options = options ?? new SwatchOptions();
+            var context = new PreviewContext(textures, options);
+            return Draw(new PhongSurfaceShader(material, context), context, options);
         }
 
         private static Swatch Draw(ISwatchShader shader, PreviewContext context, SwatchOptions options)
         {
             var geometry = SwatchGeometry.For(options.ClampedWidth, options.ClampedHeight);
-            var width = geometry.Width;
-            var swatch = new Swatch(width, geometry.Height, shader.Model);
+            var linear = (float[])geometry.BackgroundLinear.Clone();
+            var rgba = (byte[])geometry.BackgroundRgba.Clone();
+            var swatch = new Swatch(geometry.Width, geometry.Height, shader.Model, linear, rgba, (bool[])geometry.Coverage.Clone());
             var samples = geometry.Samples;
-            for (var index = 0; index < width * geometry.Height; index++)
+            var first = geometry.FirstSample;
+            foreach (var index in geometry.ShadedPixels)
             {
-                int first = geometry.FirstSample[index], end = geometry.FirstSample[index + 1];
+                int start = first[index], end = first[index + 1];
                 var sum = Vector3.Zero;
-                for (var s = first; s < end; s++)
+                for (var s = start; s < end; s++)
                 {
                     if (!samples[s].Hit)
                     {
                         sum += samples[s].Background;
                         continue;
                     }
-                    var point = samples[s].Point;
-                    var c = shader.Shade(ref point);
+                    var c = shader.Shade(in samples[s].Point);
                     sum += new Vector3(Finite(c.X), Finite(c.Y), Finite(c.Z));
                 }
-                var color = sum / (end - first);
-                swatch.Coverage[index] = geometry.Coverage[index];
-                swatch.Linear[index * 3] = color.X;
-                swatch.Linear[index * 3 + 1] = color.Y;
-                swatch.Linear[index * 3 + 2] = color.Z;
-                swatch.Rgba[index * 4] = ColorMath.EncodeByte(color.X);
-                swatch.Rgba[index * 4 + 1] = ColorMath.EncodeByte(color.Y);
-                swatch.Rgba[index * 4 + 2] = ColorMath.EncodeByte(color.Z);
-                swatch.Rgba[index * 4 + 3] = 255;
+                var color = end - start == 1 ? sum : sum / (end - start);
+                linear[index * 3] = color.X;
+                linear[index * 3 + 1] = color.Y;
+                linear[index * 3 + 2] = color.Z;
+                rgba[index * 4] = ColorMath.EncodeByte(color.X);
+                rgba[index * 4 + 1] = ColorMath.EncodeByte(color.Y);
+                rgba[index * 4 + 2] = ColorMath.EncodeByte(color.Z);
             }
             foreach (var entry in context.Placeholders)
             {

@@ -55,6 +55,12 @@ namespace MaterialConverter.Preview
             return Vector3.Normalize(new Vector3(px, py, -1));
         }
 
+        /// <summary>
+        /// Pixels per unit of u (or v) at the sphere's nearest point: one unit is half a turn (pi on the unit sphere) seen
+        /// from CameraDistance - 1, where one pixel spans 2 TanHalfFov / height.
+        /// </summary>
+        public static float PixelsPerUvUnit(int height) => MathF.PI * height / (2 * TanHalfFov * (CameraDistance - 1));
+
         /// <summary>Distance along a ray to the unit sphere's near side, or a negative number when it misses.</summary>
         public static float HitSphere(Vector3 origin, Vector3 direction)
         {

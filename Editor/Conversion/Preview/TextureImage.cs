@@ -13,8 +13,8 @@ namespace MaterialConverter.Preview
         public const int MaxSize = 512;
 
         private float[]? m_Linear;
-        private System.Numerics.Vector4[]? m_Texels;
-        private System.Numerics.Vector4[]? m_LinearTexels;
+        private TexelLevel? m_Level;
+        private TexelLevel? m_LinearLevel;
 
         private TextureImage(int width, int height, float[] pixels, bool isLinear, bool isPlaceholder)
         {
@@ -72,17 +72,18 @@ namespace MaterialConverter.Preview
             }
         }
 
-        /// <summary>The pixels as one vector per texel, decoded to linear light or as stored; built once for the sampler's hot loop.</summary>
-        internal System.Numerics.Vector4[] Texels(bool linear)
+        /// <summary>The full-size level of the mip chain, decoded to linear light or as stored; built once.</summary>
+        internal TexelLevel Level(bool linear)
         {
-            if (linear && m_LinearTexels != null) return m_LinearTexels;
-            if (!linear && m_Texels != null) return m_Texels;
+            if (linear && m_LinearLevel != null) return m_LinearLevel;
+            if (!linear && m_Level != null) return m_Level;
             var source = linear ? LinearPixels : Pixels;
             var texels = new System.Numerics.Vector4[Width * Height];
             for (var i = 0; i < texels.Length; i++) texels[i] = new System.Numerics.Vector4(source[i * 4], source[i * 4 + 1], source[i * 4 + 2], source[i * 4 + 3]);
-            if (linear) m_LinearTexels = texels;
-            else m_Texels = texels;
-            return texels;
+            var level = new TexelLevel(Width, Height, texels);
+            if (linear) m_LinearLevel = level;
+            else m_Level = level;
+            return level;
         }
 
         private static void Check(int width, int height, int length, int channels)
