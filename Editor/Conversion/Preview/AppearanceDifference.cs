@@ -1,5 +1,4 @@
 using System;
-using System.Collections.Generic;
 
 namespace MaterialConverter.Preview
 {
@@ -29,21 +28,51 @@ namespace MaterialConverter.Preview
         {
             if (a.Width != b.Width || a.Height != b.Height)
                 throw new ArgumentException("Swatches of different sizes cannot be compared (" + a.Width + "x" + a.Height + " and " + b.Width + "x" + b.Height + ").");
-            var differences = new List<double>(a.Width * a.Height);
-            var sum = 0.0;
+            var differences = new double[a.Coverage.Length];
+            var count = 0;
+            double sum = 0, max = 0;
             for (var i = 0; i < a.Coverage.Length; i++)
             {
                 if (!a.Coverage[i] || !b.Coverage[i]) continue;
                 var labA = CieLab.FromLinearRgb(a.Linear[i * 3], a.Linear[i * 3 + 1], a.Linear[i * 3 + 2]);
                 var labB = CieLab.FromLinearRgb(b.Linear[i * 3], b.Linear[i * 3 + 1], b.Linear[i * 3 + 2]);
                 var d = Ciede2000.Difference(labA, labB);
-                differences.Add(d);
+                differences[count++] = d;
                 sum += d;
+                if (d > max) max = d;
             }
-            if (differences.Count == 0) return new AppearanceDifference(0, 0, 0, 0);
-            differences.Sort();
-            var rank = (int)Math.Ceiling(0.95 * differences.Count) - 1;
-            return new AppearanceDifference(sum / differences.Count, differences[Math.Max(0, rank)], differences[differences.Count - 1], differences.Count);
+            if (count == 0) return new AppearanceDifference(0, 0, 0, 0);
+            var rank = Math.Max(0, (int)Math.Ceiling(0.95 * count) - 1);
+            return new AppearanceDifference(sum / count, Select(differences, count, rank), max, count);
         }
+
+        /// <summary>The value that would sit at <paramref name="rank"/> if the first <paramref name="count"/> values were sorted (Hoare's selection: linear time, where a sort was a third of the comparison's cost).</summary>
+        private static double Select(double[] values, int count, int rank)
+        {
+            int left = 0, right = count - 1;
+            while (left < right)
+            {
+                var pivot = MedianOfThree(values[left], values[left + (right - left) / 2], values[right]);
+                int i = left, j = right;
+                while (i <= j)
+                {
+                    while (values[i] < pivot) i++;
+                    while (values[j] > pivot) j--;
+                    if (i > j) break;
+                    var swap = values[i];
+                    values[i] = values[j];
+                    values[j] = swap;
+                    i++;
+                    j--;
+                }
+                if (rank <= j) right = j;
+                else if (rank >= i) left = i;
+                else return values[rank];
+            }
+            return values[rank];
+        }
+
+        private static double MedianOfThree(double a, double b, double c)
+            => a < b ? (b < c ? b : a < c ? c : a) : (a < c ? a : b < c ? c : b);
     }
 }

@@ -1,29 +1,13 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace MaterialConverter.Preview
 {
-    /// <summary>The microfacet and diffuse terms the PBR swatches use, each with its source.</summary>
+    /// <summary>The Fresnel, environment and diffuse terms the PBR swatches use, each with its source (GGX itself: <see cref="GgxLobe"/>).</summary>
     internal static class Brdf
     {
-        /// <summary>GGX / Trowbridge-Reitz normal distribution (Walter et al. 2007, eq. 33), alpha = roughness squared.</summary>
-        public static float Ggx(float nh, float alpha)
-        {
-            var a2 = alpha * alpha;
-            var d = nh * nh * (a2 - 1) + 1;
-            return a2 / (MathF.PI * d * d);
-        }
-
-        /// <summary>Height-correlated Smith visibility G / (4 NL NV) for GGX (Heitz 2014, as in Filament and the glTF spec).</summary>
-        public static float SmithVisibility(float nl, float nv, float alpha)
-        {
-            var a2 = alpha * alpha;
-            var v = nl * MathF.Sqrt(nv * nv * (1 - a2) + a2);
-            var l = nv * MathF.Sqrt(nl * nl * (1 - a2) + a2);
-            var sum = v + l;
-            return sum > 0 ? 0.5f / sum : 0;
-        }
-
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float SchlickWeight(float cosTheta)
         {
             var m = SwatchScene.Clamp01(1 - cosTheta);

@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using MaterialConverter.Model;
 
 namespace MaterialConverter.Preview
@@ -41,6 +42,7 @@ namespace MaterialConverter.Preview
 
         public static ChannelSampler Constant(Vector3 value) => new ChannelSampler(value, null, null);
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public Vector3 Color(float u, float v)
         {
             if (m_Texture == null) return m_Constant;
@@ -49,6 +51,7 @@ namespace MaterialConverter.Preview
             return Vector3.Lerp(m_Constant, texture, m_Mask.Scalar(u, v));
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float Scalar(float u, float v)
         {
             if (m_Texture == null) return m_ScalarConstant;

@@ -32,7 +32,7 @@ namespace MaterialConverter.Preview
         public override string ToString() => "L*a*b* " + L.ToString("0.###", System.Globalization.CultureInfo.InvariantCulture) + " "
             + A.ToString("0.###", System.Globalization.CultureInfo.InvariantCulture) + " " + B.ToString("0.###", System.Globalization.CultureInfo.InvariantCulture);
 
-        private static double F(double t) => t > 216.0 / 24389.0 ? Math.Pow(t, 1.0 / 3.0) : (24389.0 / 27.0 * t + 16) / 116;
+        private static double F(double t) => t > 216.0 / 24389.0 ? Math.Cbrt(t) : (24389.0 / 27.0 * t + 16) / 116;
 
         private static double Clamp01(double v) => double.IsNaN(v) || v < 0 ? 0 : v > 1 ? 1 : v;
     }

@@ -105,6 +105,10 @@ namespace MaterialConverter.Preview
 
             var layer = Vector3.Zero;
             var top = Vector3.Zero;
+            var lobe = new GgxLobe(Math.Max(alpha, SwatchScene.LightAlpha), nv);
+            var coatLobe = m_HasCoat ? new GgxLobe(Math.Max(coatAlpha, SwatchScene.LightAlpha), nv) : default;
+            var specular = f90 - f0;
+            var orenNayar = m_Model.Diffuse == DiffuseModel.OrenNayar;
             for (var i = 0; i < SwatchScene.LightDirections.Length; i++)
             {
                 var l = SwatchScene.LightDirections[i];
@@ -113,17 +117,14 @@ namespace MaterialConverter.Preview
                 var e = SwatchScene.LightIrradiance[i] * nl;
                 var h = Vector3.Normalize(l + view);
                 var nh = Math.Max(Vector3.Dot(n, h), 0);
-                var vh = Math.Max(Vector3.Dot(view, h), 0);
-                var lightAlpha = Math.Max(alpha, SwatchScene.LightAlpha);
-                var lobe = MathF.PI * Brdf.Ggx(nh, lightAlpha) * Brdf.SmithVisibility(nl, nv, lightAlpha);
-                var fresnel = f0 + (f90 - f0) * Brdf.SchlickWeight(vh);
-                var diffuseTerm = m_Model.Diffuse == DiffuseModel.OrenNayar ? Brdf.OrenNayar(n, l, view, nl, nv, rough) : 1f;
-                layer += e * (diffuse * diffuseTerm + fresnel * compensation * lobe);
+                var schlick = Brdf.SchlickWeight(Math.Max(Vector3.Dot(view, h), 0));
+                var fresnel = f0 + specular * schlick;
+                var diffuseTerm = orenNayar ? Brdf.OrenNayar(n, l, view, nl, nv, rough) : 1f;
+                layer += e * (diffuse * diffuseTerm + fresnel * compensation * lobe.Evaluate(nh, nl));
                 if (m_HasCoat)
                 {
-                    var coatAlphaLight = Math.Max(coatAlpha, SwatchScene.LightAlpha);
-                    var coatFresnel = coatF0 + (1 - coatF0) * Brdf.SchlickWeight(vh);
-                    top += e * coat * (coatFresnel * MathF.PI * Brdf.Ggx(nh, coatAlphaLight) * Brdf.SmithVisibility(nl, nv, coatAlphaLight));
+                    var coatFresnel = coatF0 + (1 - coatF0) * schlick;
+                    top += e * coat * (coatFresnel * coatLobe.Evaluate(nh, nl));
                 }
                 if (m_HasSheen) top += e * sheen * (MathF.PI * Brdf.Sheen(nh, nl, nv, sheenRough));
             }

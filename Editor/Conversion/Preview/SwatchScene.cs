@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace MaterialConverter.Preview
 {
@@ -79,6 +80,7 @@ namespace MaterialConverter.Preview
         }
 
         /// <summary>The environment's cosine-weighted irradiance over the hemisphere around <paramref name="n"/>, as a radiance a white Lambert surface returns.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Vector3 Irradiance(Vector3 n) => Vector3.Lerp(s_GroundIrradiance, s_SkyIrradiance, 0.5f + 0.5f * n.Y);
 
         /// <summary>The environment as a rough mirror sees it: sharp at roughness 0, the irradiance at roughness 1.</summary>
@@ -119,6 +121,7 @@ namespace MaterialConverter.Preview
             return Vector3.Normalize(eta * d + (eta * cosi - MathF.Sqrt(k)) * n);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float Clamp01(float v) => v < 0 ? 0 : v > 1 ? 1 : v;
     }
 }

@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using MaterialConverter.Model;
 
 namespace MaterialConverter.Preview
@@ -114,6 +115,7 @@ namespace MaterialConverter.Preview
             }
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private Vector4 Sample(Vector4[] texels, float u, float v)
         {
             var x = u * m_XU + v * m_XV + m_X0;
@@ -145,9 +147,11 @@ namespace MaterialConverter.Preview
             return Vector4.Lerp(top, bottom, fy);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static int Clamp(float i, int n) => i >= 0 ? (i < n ? (int)i : n - 1) : 0;
 
         /// <summary>The texel at or left of <paramref name="x"/> once wrapped into [0, n), and the fraction beyond it.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static int Wrap(float x, int n, float inverse, out float fraction)
         {
             var turns = x * inverse;
