@@ -23,6 +23,9 @@ namespace MaterialConverter.Conversion
         private readonly IFileSystem m_FileSystem;
         private readonly TextureResolver m_Resolver;
         private readonly Dictionary<string, ObjScanResult> m_Scans = new Dictionary<string, ObjScanResult>(StringComparer.Ordinal);
+        /// <summary>The extraction folder each source file got: two files named alike in different folders must not share one.</summary>
+        private readonly Dictionary<string, string> m_ImageFolders = new Dictionary<string, string>(StringComparer.Ordinal);
+        private readonly OutputNames m_ImageFolderNames = new OutputNames();
 
         public ConversionRunner(ConversionOptions options, IFileSystem? fileSystem = null)
         {
@@ -35,8 +38,9 @@ namespace MaterialConverter.Conversion
 
         /// <summary>
         /// Where embedded images are extracted: GLB bufferViews and data: URIs into a sub-folder named after the glTF file,
-        /// FBX Video content into one named like the FBX SDK's own ("model.fbm" for model.fbx). Null leaves them unextracted
-        /// (reported missing, saying that the file embeds them).
+        /// FBX Video content into one named like the FBX SDK's own ("model.fbm" for model.fbx). A second file of the same name
+        /// from another folder gets its own ("model_2.fbm"), so neither overwrites or borrows the other's images. Null leaves
+        /// them unextracted (reported missing, saying that the file embeds them).
         /// </summary>
         public string? ImageFolder { get; set; }
 
@@ -102,7 +106,7 @@ namespace MaterialConverter.Conversion
             if (path.EndsWith(".fbx", StringComparison.OrdinalIgnoreCase)) return ConvertFbx(path);
             if (path.EndsWith(".mat", StringComparison.OrdinalIgnoreCase)) return UnityMaterialFileConversion.Convert(path, m_Options, UnityMaterials);
             if (path.EndsWith(".gltf", StringComparison.OrdinalIgnoreCase) || path.EndsWith(".glb", StringComparison.OrdinalIgnoreCase))
-                return GltfFileConversion.Convert(path, m_Options, m_FileSystem, m_Resolver, ImageFolder == null ? null : System.IO.Path.Combine(ImageFolder, System.IO.Path.GetFileNameWithoutExtension(path)));
+                return GltfFileConversion.Convert(path, m_Options, m_FileSystem, m_Resolver, ImageFolderFor(m_FileSystem.GetFullPath(path), System.IO.Path.GetFileNameWithoutExtension(path), ""));
             return path.EndsWith(".obj", StringComparison.OrdinalIgnoreCase) ? ConvertObj(path) : ConvertMtl(path);
         }
 
@@ -123,8 +127,7 @@ namespace MaterialConverter.Conversion
                 // ASCII FBX is held in memory whole, so it never takes more than the reader's own 1 GiB bound.
                 MaxAsciiBytes = Math.Min(limits.MaxModelFileBytes, new FbxReaderOptions().MaxAsciiBytes),
             };
-            if (ImageFolder != null)
-                options.EmbeddedFolder = System.IO.Path.Combine(ImageFolder, MediaFolderName(full));
+            options.EmbeddedFolder = ImageFolderFor(full, System.IO.Path.GetFileNameWithoutExtension(full), ".fbm");
             FbxReadResult read;
             if (m_FileSystem is PhysicalFileSystem) read = FbxReader.ReadFile(full, options);
             else
@@ -164,6 +167,18 @@ namespace MaterialConverter.Conversion
         /// it: model.fbx -> model.fbm (Autodesk FBX plug-in help, "Embed Media").
         /// </summary>
         private static string MediaFolderName(string fbxPath) => System.IO.Path.GetFileNameWithoutExtension(fbxPath) + ".fbm";
+
+        /// <summary>This source file's folder under <see cref="ImageFolder"/> ("stem + extension", unique per file), or null without one.</summary>
+        private string? ImageFolderFor(string fullPath, string stem, string extension)
+        {
+            if (ImageFolder == null) return null;
+            if (!m_ImageFolders.TryGetValue(fullPath, out var name))
+            {
+                name = m_ImageFolderNames.Claim(stem, extension);
+                m_ImageFolders[fullPath] = name;
+            }
+            return System.IO.Path.Combine(ImageFolder, name);
+        }
 
         /// <summary>
         /// RelativeFilename through the resolver; then the FileName; then the file name in the FBX SDK's media folder

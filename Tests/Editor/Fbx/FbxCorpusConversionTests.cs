@@ -129,6 +129,31 @@ namespace MaterialConverter.Tests.Fbx
         }
 
         [Test]
+        public void GivenTwoFbxFilesOfOneNameInDifferentFolders_WhenBothAreExtracted_ThenEachGetsItsOwnMediaFolder()
+        {
+            const string path = "assimp+assimp/test/models-nonbsd/FBX/2013_BINARY/kwxport_test_vcolors.fbx";
+            var inputs = TestPaths.NewTempFolder();
+            var first = Path.Combine(inputs, "a", "model.fbx");
+            var second = Path.Combine(inputs, "b", "model.fbx");
+            foreach (var copy in new[] { first, second })
+            {
+                Directory.CreateDirectory(Path.GetDirectoryName(copy)!);
+                File.Copy(FbxCorpus.PathOf(path), copy);
+            }
+            var images = TestPaths.NewTempFolder();
+            var runner = new ConversionRunner(new ConversionOptions()) { ImageFolder = images };
+
+            string MediaFolderOf(string fbx) => runner.Convert(fbx).Materials.SelectMany(m => m.Source.Textures)
+                .Select(t => Path.GetDirectoryName(t.ResolvedPath)!).Distinct().Single();
+
+            var a = MediaFolderOf(first);
+            var b = MediaFolderOf(second);
+            Assert.That(a, Is.EqualTo(Path.Combine(images, "model.fbm")));
+            Assert.That(b, Is.EqualTo(Path.Combine(images, "model_2.fbm")));
+            Assert.That(MediaFolderOf(first), Is.EqualTo(a), "converting a file again reuses its folder");
+        }
+
+        [Test]
         public void GivenATextureOnlyInTheFbxSdkMediaFolder_WhenConverted_ThenItIsFoundThere()
         {
             // MaterialScene names textures\bricks.png and C:/art/bricks.png; only scene.fbm/bricks.png exists, as after an FBX SDK import.
