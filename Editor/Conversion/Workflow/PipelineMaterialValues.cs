@@ -46,11 +46,11 @@ namespace MaterialConverter.Workflow
 
             var baseColor = Constant3(surface.BaseColor, 0.8f);
             var opacity = surface.Opacity != null && !surface.Opacity.IsTextured ? surface.Opacity.ScalarOr(1f) : 1f;
-            rows.Add(MaterialProperty.Color(names.BaseColor, ToGamma(baseColor[0]), ToGamma(baseColor[1]), ToGamma(baseColor[2]), Clamp01(opacity)));
+            rows.Add(MaterialProperty.Color(names.BaseColor, ToGamma(baseColor[0]), ToGamma(baseColor[1]), ToGamma(baseColor[2]), ValueMath.Clamp01(opacity)));
             AddTexture(rows, names.BaseMap, surface.BaseColor?.Texture);
 
-            rows.Add(MaterialProperty.Float(names.Metallic, Clamp01(surface.Metalness?.ScalarOr(0f) ?? 0f)));
-            rows.Add(MaterialProperty.Float(names.Smoothness, 1f - Clamp01(surface.SpecularRoughness?.ScalarOr(0.5f) ?? 0.5f)));
+            rows.Add(MaterialProperty.Float(names.Metallic, ValueMath.Clamp01(surface.Metalness?.ScalarOr(0f) ?? 0f)));
+            rows.Add(MaterialProperty.Float(names.Smoothness, 1f - ValueMath.Clamp01(surface.SpecularRoughness?.ScalarOr(0.5f) ?? 0.5f)));
 
             if (surface.Normal != null && !surface.Normal.Texture.IsMissing)
             {
@@ -74,7 +74,7 @@ namespace MaterialConverter.Workflow
 
             if (surface.OpacityCutoff.HasValue)
             {
-                rows.Add(MaterialProperty.Float(names.Cutoff, Clamp01(surface.OpacityCutoff.Value)));
+                rows.Add(MaterialProperty.Float(names.Cutoff, ValueMath.Clamp01(surface.OpacityCutoff.Value)));
                 rows.Add(MaterialProperty.Float(names.AlphaClipToggle, 1f));
                 rows.Add(MaterialProperty.Keyword("_ALPHATEST_ON"));
                 // Standard's inspector puts a cut-out material in the AlphaTest queue (StandardShaderGUI.SetupMaterialWithBlendMode).
@@ -102,8 +102,6 @@ namespace MaterialConverter.Workflow
             var c = input.Constant;
             return c.Length >= 3 ? new[] { c[0], c[1], c[2] } : new[] { c[0], c[0], c[0] };
         }
-
-        private static float Clamp01(float v) => float.IsNaN(v) ? 0f : v < 0f ? 0f : v > 1f ? 1f : v;
 
         private sealed class Names
         {

@@ -1,4 +1,5 @@
 using System;
+using MaterialConverter.Model;
 
 namespace MaterialConverter.Interpretation
 {
@@ -26,7 +27,7 @@ namespace MaterialConverter.Interpretation
             var b = d * oneMinusSpecularStrength / (1 - DielectricSpecular) + sp - 2 * DielectricSpecular;
             var c = DielectricSpecular - sp;
             var discriminant = Math.Max(b * b - 4 * a * c, 0);
-            return Clamp01((float)((-b + Math.Sqrt(discriminant)) / (2 * a)));
+            return ValueMath.Clamp01((float)((-b + Math.Sqrt(discriminant)) / (2 * a)));
         }
 
         /// <summary>The metallic-roughness base colour (linear RGB, clamped to [0, 1]) for <paramref name="metallic"/> from <see cref="SolveMetallic"/>.</summary>
@@ -39,7 +40,7 @@ namespace MaterialConverter.Interpretation
                 var fromDiffuse = diffuse[i] * oneMinusSpecularStrength / (1 - DielectricSpecular) / Math.Max(1 - metallic, k_Epsilon);
                 var fromSpecular = (specular[i] - DielectricSpecular * (1 - metallic)) / Math.Max(metallic, k_Epsilon);
                 var t = metallic * metallic;
-                result[i] = Clamp01(fromDiffuse + (fromSpecular - fromDiffuse) * t);
+                result[i] = ValueMath.Clamp01(fromDiffuse + (fromSpecular - fromDiffuse) * t);
             }
             return result;
         }
@@ -49,6 +50,5 @@ namespace MaterialConverter.Interpretation
 
         private static float Max(float[] c) => Math.Max(c[0], Math.Max(c[1], c[2]));
 
-        private static float Clamp01(float v) => float.IsNaN(v) ? 0 : v < 0 ? 0 : v > 1 ? 1 : v;
     }
 }

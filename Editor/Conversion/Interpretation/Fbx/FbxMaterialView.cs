@@ -172,7 +172,7 @@ namespace MaterialConverter.Interpretation.Fbx
         {
             if (map == null) return value;
             var texture = Reference(map, colorSpace, channel);
-            if (multiply && value?.Constant != null && !IsOne(value.Constant))
+            if (multiply && value?.Constant != null && !ValueMath.IsOne(value.Constant))
                 return SurfaceInput.Product(value.Constant, texture, new ValueOrigin(value.Origin.Source + " x " + map.Slot, map.Location));
             return SurfaceInput.FromTexture(texture, Origin(map));
         }
@@ -374,13 +374,6 @@ namespace MaterialConverter.Interpretation.Fbx
         public static float Clamp(float v, float min, float max) => float.IsNaN(v) ? min : v < min ? min : v > max ? max : v;
 
         public static float Mean(float[] c) => (c[0] + c[1] + c[2]) / 3f;
-
-        public static bool IsOne(float[] c)
-        {
-            foreach (var v in c)
-                if (v != 1f) return false;
-            return true;
-        }
 
         public static bool IsZero(float[] c)
         {

@@ -86,7 +86,7 @@ namespace MaterialConverter.Interpretation.Mtl
                 s.BaseColor = SurfaceInput.Decal(color, texture, TextureReferences.From(decal, ColorSpace.Linear), Origin("Kd + map_Kd + decal", map));
                 return;
             }
-            if (color == null || IsOne(color))
+            if (color == null || ValueMath.IsOne(color))
             {
                 // A white Kd is the spec's neutral factor; if the map is missing it is still the colour the file asks for.
                 s.BaseColor = Replacing(map, ColorSpace.Srgb, color != null ? SurfaceInput.Color(1, 1, 1, Origin(kd!)) : null, s);
@@ -176,7 +176,7 @@ namespace MaterialConverter.Interpretation.Mtl
             }
             if (pr != null)
             {
-                s.SpecularRoughness = SurfaceInput.Scalar((float)Clamp01(pr.Value.Scalar()), Origin(pr));
+                s.SpecularRoughness = SurfaceInput.Scalar((float)ValueMath.Clamp01(pr.Value.Scalar()), Origin(pr));
                 s.Interpretation = "PBR";
                 return;
             }
@@ -204,7 +204,7 @@ namespace MaterialConverter.Interpretation.Mtl
                 exponent = 0;
             }
             var used = exporter.HardnessExponent && !decision.IsPbr ? exponent * 510.0 / 1000.0 + 1.0 : exponent;
-            var roughness = (float)Clamp01(decision.ToRoughness(used));
+            var roughness = (float)ValueMath.Clamp01(decision.ToRoughness(used));
             var how = exporter.HardnessExponent && !decision.IsPbr ? "Ns " + TextureReferences.Format(exponent) + " = hardness " + TextureReferences.Format(used) + " via " : "Ns via ";
             s.SpecularRoughness = SurfaceInput.Scalar(roughness, new ValueOrigin(how + decision.CurveName, location));
 
@@ -238,7 +238,7 @@ namespace MaterialConverter.Interpretation.Mtl
             }
             if (pm != null)
             {
-                s.Metalness = SurfaceInput.Scalar((float)Clamp01(pm.Value.Scalar()), Origin(pm));
+                s.Metalness = SurfaceInput.Scalar((float)ValueMath.Clamp01(pm.Value.Scalar()), Origin(pm));
                 return;
             }
             if (!options.InferMetallic) return;
@@ -246,7 +246,7 @@ namespace MaterialConverter.Interpretation.Mtl
             var ka = m.Find("Ka");
             if (exporter.IsPrincipledBlender && reflective && ka != null)
             {
-                var metal = (float)Clamp01(Mean(Color(ka)));
+                var metal = (float)ValueMath.Clamp01(Mean(Color(ka)));
                 s.Metalness = SurfaceInput.Scalar(metal, new ValueOrigin("Ka with illum " + illum + " (Blender)", ka.Location));
                 s.Diagnostics.Add(Severity.Info, MtlInterpretationCodes.MetallicInferred, ka.Location,
                     "Blender writes metalness as Ka when illum is " + illum + ".", "metalness " + TextureReferences.Format(metal));
@@ -271,7 +271,7 @@ namespace MaterialConverter.Interpretation.Mtl
         private static void Opacity(SourceMaterial m, SurfaceDescription s, int? illum)
         {
             var tf = m.Find("Tf");
-            if (tf != null && !IsOne(Color(tf)))
+            if (tf != null && !ValueMath.IsOne(Color(tf)))
                 s.Diagnostics.Add(Severity.Lost, MtlInterpretationCodes.FilterWithoutGlass, tf.Location,
                     "Tf " + Describe(Color(tf)) + " filters transmitted light, but illum " + (illum?.ToString() ?? "(missing)") + " is not a glass model.",
                     "not used; set illum 4, 6, 7 or 9 for glass");
@@ -326,7 +326,7 @@ namespace MaterialConverter.Interpretation.Mtl
                         "d 0 would make '" + m.Name + "' invisible; some exporters write d 0 meaning opaque.", "kept the material opaque");
                     return 1;
                 }
-                return (float)Clamp01(value);
+                return (float)ValueMath.Clamp01(value);
             }
             if (tr != null && tr.Value.IsNumeric)
             {
@@ -338,7 +338,7 @@ namespace MaterialConverter.Interpretation.Mtl
                         "Tr " + tr.Value + " would make '" + m.Name + "' invisible; this exporter likely writes Tr as opacity.", "kept the material opaque");
                     return 1;
                 }
-                return (float)Clamp01(value);
+                return (float)ValueMath.Clamp01(value);
             }
             return 1;
         }
@@ -375,7 +375,7 @@ namespace MaterialConverter.Interpretation.Mtl
             if (map != null)
             {
                 var texture = TextureReferences.From(map, ColorSpace.Srgb);
-                s.EmissionColor = color == null || IsOne(color) ? SurfaceInput.FromTexture(texture, Origin(map)) : SurfaceInput.Product(color, texture, Origin("Ke x map_Ke", map));
+                s.EmissionColor = color == null || ValueMath.IsOne(color) ? SurfaceInput.FromTexture(texture, Origin(map)) : SurfaceInput.Product(color, texture, Origin("Ke x map_Ke", map));
             }
             else if (color != null && !IsZero(color))
             {
@@ -390,19 +390,19 @@ namespace MaterialConverter.Interpretation.Mtl
             var ps = m.Find("Ps");
             var mapPs = m.FindTexture("map_Ps");
             if (mapPs != null) s.SheenWeight = Replacing(mapPs, ColorSpace.Linear, ScalarOf(ps), s);
-            else if (ps != null && ps.Value.Scalar() > 0) s.SheenWeight = SurfaceInput.Scalar((float)Clamp01(ps.Value.Scalar()), Origin(ps));
+            else if (ps != null && ps.Value.Scalar() > 0) s.SheenWeight = SurfaceInput.Scalar((float)ValueMath.Clamp01(ps.Value.Scalar()), Origin(ps));
             if (s.SheenWeight != null) s.SheenColor = SurfaceInput.Color(1, 1, 1, s.SheenWeight.Origin);
 
             var pc = m.Find("Pc");
             var mapPc = m.FindTexture("map_Pc");
             if (mapPc != null) s.CoatWeight = Replacing(mapPc, ColorSpace.Linear, ScalarOf(pc), s);
-            else if (pc != null && pc.Value.Scalar() > 0) s.CoatWeight = SurfaceInput.Scalar((float)Clamp01(pc.Value.Scalar()), Origin(pc));
+            else if (pc != null && pc.Value.Scalar() > 0) s.CoatWeight = SurfaceInput.Scalar((float)ValueMath.Clamp01(pc.Value.Scalar()), Origin(pc));
             if (s.CoatWeight != null)
             {
                 var pcr = m.Find("Pcr");
                 var mapPcr = m.FindTexture("map_Pcr");
                 if (mapPcr != null) s.CoatRoughness = Replacing(mapPcr, ColorSpace.Linear, ScalarOf(pcr), s);
-                else if (pcr != null) s.CoatRoughness = SurfaceInput.Scalar((float)Clamp01(pcr.Value.Scalar()), Origin(pcr));
+                else if (pcr != null) s.CoatRoughness = SurfaceInput.Scalar((float)ValueMath.Clamp01(pcr.Value.Scalar()), Origin(pcr));
             }
             var aniso = m.Find("aniso");
             if (aniso != null && aniso.Value.Scalar() != 0)
@@ -516,7 +516,7 @@ namespace MaterialConverter.Interpretation.Mtl
         }
 
         private static SurfaceInput? ScalarOf(SourceProperty? p)
-            => p == null ? null : SurfaceInput.Scalar((float)Clamp01(p.Value.Scalar()), Origin(p));
+            => p == null ? null : SurfaceInput.Scalar((float)ValueMath.Clamp01(p.Value.Scalar()), Origin(p));
 
         private static float[] Color(SourceProperty p)
         {
@@ -530,10 +530,8 @@ namespace MaterialConverter.Interpretation.Mtl
         private static ValueOrigin Origin(SourceTexture t) => new ValueOrigin(t.Slot, t.Location);
         private static ValueOrigin Origin(string source, SourceTexture t) => new ValueOrigin(source, t.Location);
 
-        private static bool IsOne(float[] c) => c[0] == 1 && c[1] == 1 && c[2] == 1;
         private static bool IsZero(float[] c) => c[0] == 0 && c[1] == 0 && c[2] == 0;
         private static double Mean(float[] c) => (c[0] + c[1] + c[2]) / 3.0;
-        private static double Clamp01(double v) => double.IsNaN(v) ? 0 : v < 0 ? 0 : v > 1 ? 1 : v;
         private static string Describe(float[] c) => TextureReferences.Format(c[0]) + " " + TextureReferences.Format(c[1]) + " " + TextureReferences.Format(c[2]);
     }
 }

@@ -36,7 +36,7 @@ namespace MaterialConverter.Interpretation.Unity
             var metallic = m.Float("_Metallic");
             if (metallic != null)
             {
-                s.Metalness = SurfaceInput.Scalar(UnityInputs.Clamp01((float)metallic.Value), new ValueOrigin("_Metallic (guessed)", metallic.Location));
+                s.Metalness = SurfaceInput.Scalar(ValueMath.Clamp01((float)metallic.Value), new ValueOrigin("_Metallic (guessed)", metallic.Location));
                 used.Add("_Metallic");
             }
             var smoothnessName = m.Float("_Smoothness") != null ? "_Smoothness" : m.Float("_Glossiness") != null ? "_Glossiness" : null;

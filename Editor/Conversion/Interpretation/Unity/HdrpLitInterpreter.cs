@@ -49,14 +49,14 @@ namespace MaterialConverter.Interpretation.Unity
             var mask = i.Bound("_MaskMap", "_MASKMAP");
             if (mask == null)
             {
-                s.Metalness = SurfaceInput.Scalar(UnityInputs.Clamp01(i.Float("_Metallic", 0)), new ValueOrigin("_Metallic", i.FloatProperty("_Metallic")?.Location ?? i.Material.Location));
+                s.Metalness = SurfaceInput.Scalar(ValueMath.Clamp01(i.Float("_Metallic", 0)), new ValueOrigin("_Metallic", i.FloatProperty("_Metallic")?.Location ?? i.Material.Location));
                 s.SpecularRoughness = i.Roughness(null, TextureChannel.Alpha, 0, 0, "_Smoothness", i.Float("_Smoothness", 0.5f), "_Smoothness", k_Main);
                 return;
             }
             var metalMin = i.Float("_MetallicRemapMin", 0);
             var metalMax = i.Float("_MetallicRemapMax", 1);
             if (metalMin == metalMax)
-                s.Metalness = SurfaceInput.Scalar(UnityInputs.Clamp01(metalMin), new ValueOrigin("_MetallicRemapMin = _MetallicRemapMax (the map cannot change it)", i.FloatProperty("_MetallicRemapMax")?.Location ?? mask.Location));
+                s.Metalness = SurfaceInput.Scalar(ValueMath.Clamp01(metalMin), new ValueOrigin("_MetallicRemapMin = _MetallicRemapMax (the map cannot change it)", i.FloatProperty("_MetallicRemapMax")?.Location ?? mask.Location));
             else
             {
                 var metal = i.Texture(mask, ColorSpace.Linear, TextureChannel.Red, k_Main);
@@ -234,7 +234,7 @@ namespace MaterialConverter.Interpretation.Unity
         private static void Iridescence(UnityInputs i, SourceLocation at)
         {
             var s = i.Surface;
-            var t = UnityInputs.Clamp01(i.Float("_IridescenceThickness", 1));
+            var t = ValueMath.Clamp01(i.Float("_IridescenceThickness", 1));
             var thicknessMap = i.Bound("_IridescenceThicknessMap");
             var nanometres = 1500f * t / (2 - t);
             var origin = new ValueOrigin("_IridescenceThickness (3t / (2(2 - t)) um)", i.FloatProperty("_IridescenceThickness")?.Location ?? at);

@@ -62,7 +62,7 @@ namespace MaterialConverter.Interpretation.Unity
             else
             {
                 var metallic = i.FloatProperty("_Metallic");
-                var value = UnityInputs.Clamp01(i.Float("_Metallic", 0));
+                var value = ValueMath.Clamp01(i.Float("_Metallic", 0));
                 s.Metalness = SurfaceInput.Scalar(value, new ValueOrigin("_Metallic", metallic?.Location ?? i.Material.Location));
                 if (family == UnityShaderFamily.Standard && value > 0 && value < 1)
                 {

@@ -161,12 +161,12 @@ namespace MaterialConverter.Interpretation.Unity
             if (map == null)
             {
                 var p = FloatProperty(constantName);
-                return SurfaceInput.Scalar(Clamp01(1 - constantSmoothness), new ValueOrigin("1 - " + constantName, p?.Location ?? Material.Location));
+                return SurfaceInput.Scalar(ValueMath.Clamp01(1 - constantSmoothness), new ValueOrigin("1 - " + constantName, p?.Location ?? Material.Location));
             }
             var at = map.Location;
             var channelName = map.Name + "." + channel.ToString().Substring(0, 1).ToLowerInvariant();
             if (min == max)
-                return SurfaceInput.Scalar(Clamp01(1 - min), new ValueOrigin("1 - " + scaleName + " " + F(min) + " (the map cannot change it)", FloatProperty(scaleName)?.Location ?? at));
+                return SurfaceInput.Scalar(ValueMath.Clamp01(1 - min), new ValueOrigin("1 - " + scaleName + " " + F(min) + " (the map cannot change it)", FloatProperty(scaleName)?.Location ?? at));
             var texture = Texture(map, ColorSpace.Linear, channel, tilingFrom);
             texture.Invert = true;
             var origin = new ValueOrigin("1 - " + channelName + (max != 1 || min != 0 ? " x " + scaleName : ""), at);
@@ -212,8 +212,6 @@ namespace MaterialConverter.Interpretation.Unity
         }
 
         public static string Describe(UnityTextureProperty t) => t.AssetPath ?? "guid " + t.Guid;
-
-        public static float Clamp01(float v) => float.IsNaN(v) ? 0 : v < 0 ? 0 : v > 1 ? 1 : v;
 
         public static string F(double v) => v.ToString("0.####", CultureInfo.InvariantCulture);
     }

@@ -111,7 +111,7 @@ namespace MaterialConverter.Octane
                 if (constant != null) m_Node.SetPin(pin, ValueNode(constant, color));
                 return;
             }
-            if (constant == null || IsOne(constant))
+            if (constant == null || ValueMath.IsOne(constant))
             {
                 m_Node.Connect(pin, image);
                 return;
@@ -139,13 +139,6 @@ namespace MaterialConverter.Octane
 
         private static float[] ToColor(float[] constant)
             => constant.Length >= 3 ? new[] { constant[0], constant[1], constant[2] } : new[] { constant[0], constant[0], constant[0] };
-
-        private static bool IsOne(float[] constant)
-        {
-            foreach (var c in constant)
-                if (c != 1f) return false;
-            return true;
-        }
 
         private float[] ClampAll(string pin, float[] values, ValueOrigin origin)
         {

@@ -83,7 +83,7 @@ namespace MaterialConverter.Octane
         {
             var color = s.BaseColor;
             var weight = s.BaseWeight?.ScalarOr(1) ?? 1;
-            var factor = weight * (1 - Clamp01(transmission));
+            var factor = weight * (1 - ValueMath.Clamp01(transmission));
             if (color == null)
                 return factor == 1 ? null : SurfaceInput.Color(0.8f * factor, 0.8f * factor, 0.8f * factor, s.BaseWeight?.Origin ?? transmissionInput!.Origin);
             return factor == 1 ? color : Scaled(color, factor);
@@ -125,6 +125,5 @@ namespace MaterialConverter.Octane
             return true;
         }
 
-        private static float Clamp01(float v) => v < 0 ? 0 : v > 1 ? 1 : v;
     }
 }
