@@ -124,21 +124,8 @@ namespace MaterialConverter.Readers.Fbx
         private Mode TopLevelMode(string name)
         {
             if (!m_Options.MaterialsOnly) return Mode.Full;
-            switch (name)
-            {
-                case "Objects":
-                    return Mode.Objects;
-                case "FBXHeaderExtension":
-                case "Document":
-                case "Documents":
-                case "References":
-                case "Definitions":
-                case "Connections":
-                case "GlobalSettings":
-                    return Mode.Full;
-                default:
-                    return Mode.Top;
-            }
+            if (name == "Objects") return Mode.Objects;
+            return FbxDocumentBuilder.IsWholeSection(name) ? Mode.Full : Mode.Top;
         }
 
         private Mode ObjectMode(string name)

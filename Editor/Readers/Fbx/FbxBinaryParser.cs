@@ -214,23 +214,8 @@ namespace MaterialConverter.Readers.Fbx
         private Mode TopLevelMode(string name)
         {
             if (!m_Options.MaterialsOnly) return Mode.Full;
-            switch (name)
-            {
-                case "Objects":
-                    return Mode.Objects;
-                case "FBXHeaderExtension":
-                case "FileId":
-                case "CreationTime":
-                case "Creator":
-                case "GlobalSettings":
-                case "Documents":
-                case "References":
-                case "Definitions":
-                case "Connections":
-                    return Mode.Full;
-                default:
-                    return Mode.ValuesOnly;
-            }
+            if (name == "Objects") return Mode.Objects;
+            return FbxDocumentBuilder.IsWholeSection(name) ? Mode.Full : Mode.ValuesOnly;
         }
 
         private Mode ObjectMode(string name)

@@ -11,6 +11,30 @@ namespace MaterialConverter.Readers.Fbx
         /// </summary>
         public static bool IsMaterialRecord(string name) => name == "Material" || name == "Texture" || name == "LayeredTexture" || name == "Video" || name == "Implementation";
 
+        /// <summary>
+        /// The top-level sections (besides Objects) a materials-only read decodes whole, in binary and ASCII alike: the
+        /// header and creator, settings, documents, templates and connections. Every other section keeps only its values.
+        /// </summary>
+        public static bool IsWholeSection(string name)
+        {
+            switch (name)
+            {
+                case "FBXHeaderExtension":
+                case "FileId":
+                case "CreationTime":
+                case "Creator":
+                case "GlobalSettings":
+                case "Document":
+                case "Documents":
+                case "References":
+                case "Definitions":
+                case "Connections":
+                    return true;
+                default:
+                    return false;
+            }
+        }
+
         public static FbxDocument Build(FbxRecord root, int version, bool isAscii, bool isBigEndian)
         {
             var header = root.Find("FBXHeaderExtension");
