@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.Text;
 using MaterialConverter.Conversion;
 using MaterialConverter.Diagnostics;
+using MaterialConverter.Model;
 using MaterialConverter.Preview;
 
 namespace MaterialConverter.Report
@@ -41,7 +42,7 @@ svg.graph{display:block;max-width:100%;height:auto}svg.graph .link{fill:none;str
 svg.graph .material .header{fill:#5a4a80}svg.graph .image .header{fill:#2f6a5a}svg.graph .output .header{fill:#7a3f3f}
 svg.graph text{font:11px 'DejaVu Sans',system-ui,sans-serif;fill:#e6e6e6}svg.graph .title{font-weight:700;font-size:12px}svg.graph .name,svg.graph .file{fill:#b8bcc6}
 svg.graph .pin-value{fill:#f0d080}svg.graph .socket{fill:#e0b040;stroke:#15161a}
-.sev{font-weight:600}.sev.info{color:var(--info)}.sev.approximated{color:var(--approx)}.sev.lost{color:var(--lost)}.sev.error{color:var(--error)}
+.found{color:var(--muted)}.sev{font-weight:600}.sev.info{color:var(--info)}.sev.approximated{color:var(--approx)}.sev.lost{color:var(--lost)}.sev.error{color:var(--error)}
 code,.mono{font-family:'DejaVu Sans Mono',ui-monospace,monospace;font-size:12px}
 details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:uppercase;letter-spacing:.04em;margin:18px 0 6px;font-weight:600}
 ";
@@ -141,37 +142,80 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
                 html.Append("<dt>Exporter</dt><dd>").Append(HtmlText.Escape(m.Source.Exporter ?? file.Exporter)).Append("</dd>");
             html.Append("<dt>Output</dt><dd class=\"mono\">").Append(outputs.TryGetValue(m, out var output) ? HtmlText.Escape(output) : "not written").Append("</dd></dl>\n</div>\n");
 
-            SourceProperties(html, m);
-            Surface(html, m);
+            var folder = FolderOf(m, file);
+            SourceProperties(html, m, folder);
+            Surface(html, m, folder);
             html.Append("<h3>Proposed Octane graph</h3>\n<div class=\"graph-wrap\">").Append(GraphDiagram.ToSvg(m.Build.Graph)).Append("</div>\n");
             html.Append("<h3>Diagnostics</h3>\n");
-            DiagnosticsTable(html, m.Diagnostics);
+            DiagnosticsTable(html, m.Diagnostics, folder);
             html.Append("</section>\n");
         }
 
-        private static void SourceProperties(StringBuilder html, MaterialResult m)
+        private static void SourceProperties(StringBuilder html, MaterialResult m, string folder)
         {
             html.Append("<h3>Source properties</h3>\n<table class=\"source-properties\"><thead><tr><th>Property</th><th>Value</th><th>Where</th></tr></thead><tbody>");
             foreach (var p in m.Source.Properties)
+            {
+                // A map statement is both a property and a texture: list it once, as the texture, which says whether it was found.
+                if (IsTextureStatement(m, p)) continue;
                 html.Append("<tr><td class=\"mono\">").Append(HtmlText.Escape(p.Name)).Append("</td><td class=\"mono\">").Append(HtmlText.Escape(p.Value.ToString()))
-                    .Append("</td><td class=\"mono\">").Append(HtmlText.Escape(p.Location.ToString())).Append("</td></tr>");
+                    .Append("</td>");
+                Where(html, p.Location, folder);
+                html.Append("</tr>");
+            }
             foreach (var t in m.Source.Textures)
-                html.Append("<tr><td class=\"mono\">").Append(HtmlText.Escape(t.Slot)).Append("</td><td class=\"mono\">").Append(HtmlText.Escape(t.PathAsWritten))
-                    .Append(t.ResolvedPath == null ? " <span class=\"sev lost\">(missing)</span>" : "").Append("</td><td class=\"mono\">")
-                    .Append(HtmlText.Escape(t.Location.ToString())).Append("</td></tr>");
+            {
+                html.Append("<tr><td class=\"mono\">").Append(HtmlText.Escape(t.Slot)).Append("</td><td class=\"mono\">").Append(HtmlText.Escape(t.PathAsWritten));
+                if (t.ResolvedPath == null) html.Append(" <span class=\"sev lost\">(missing)</span>");
+                else if (t.ResolvedHow != null && t.ResolvedHow != "as written")
+                    html.Append(" <span class=\"found\" title=\"").Append(HtmlText.Escape(t.ResolvedPath)).Append("\">(found ").Append(HtmlText.Escape(Shorten(t.ResolvedHow, folder))).Append(")</span>");
+                html.Append("</td>");
+                Where(html, t.Location, folder);
+                html.Append("</tr>");
+            }
             html.Append("</tbody></table>\n");
         }
 
-        private static void Surface(StringBuilder html, MaterialResult m)
+        private static bool IsTextureStatement(MaterialResult m, SourceProperty p)
+        {
+            if (p.Location.Line <= 0) return false;
+            foreach (var t in m.Source.Textures)
+                if (t.Slot == p.Name && t.Location.Line == p.Location.Line && t.Location.File == p.Location.File) return true;
+            return false;
+        }
+
+        /// <summary>A location cell: relative to the material's folder (the full path in the tooltip), so rows stay readable.</summary>
+        private static void Where(StringBuilder html, SourceLocation location, string folder)
+        {
+            var full = location.ToString();
+            html.Append("<td class=\"mono\" title=\"").Append(HtmlText.Escape(full)).Append("\">").Append(HtmlText.Escape(Shorten(full, folder))).Append("</td>");
+        }
+
+        /// <summary><paramref name="text"/> with the material's folder left out of every path in it.</summary>
+        private static string Shorten(string text, string folder)
+        {
+            if (folder.Length == 0) return text;
+            return text.Replace(folder + "/", "").Replace(folder + "\\", "");
+        }
+
+        /// <summary>The folder of the material's source file, which its locations are shown relative to.</summary>
+        private static string FolderOf(MaterialResult m, FileResult file)
+        {
+            var path = m.Source.Location.File ?? file.Path;
+            var cut = Math.Max(path.LastIndexOf('/'), path.LastIndexOf('\\'));
+            return cut > 0 ? path.Substring(0, cut) : "";
+        }
+
+        private static void Surface(StringBuilder html, MaterialResult m, string folder)
         {
             html.Append("<h3>Surface description</h3>\n<table class=\"surface\"><thead><tr><th>Channel</th><th>Value</th><th>From</th><th>Note</th></tr></thead><tbody>");
             foreach (var row in SurfaceRows.Of(m.Surface))
                 html.Append("<tr><td>").Append(HtmlText.Escape(row[0])).Append("</td><td class=\"mono\">").Append(HtmlText.Escape(row[1])).Append("</td><td class=\"mono\">")
-                    .Append(HtmlText.Escape(row[2])).Append("</td><td>").Append(HtmlText.Escape(row[3])).Append("</td></tr>");
+                    .Append(HtmlText.Escape(Shorten(row[2], folder))).Append("</td><td>").Append(HtmlText.Escape(row[3])).Append("</td></tr>");
             html.Append("</tbody></table>\n");
         }
 
-        private static void DiagnosticsTable(StringBuilder html, IEnumerable<Diagnostic> diagnostics)
+        private static void DiagnosticsTable(StringBuilder html, IEnumerable<Diagnostic> diagnostics, string folder)
         {
             var any = false;
             foreach (var d in diagnostics)
@@ -183,8 +227,9 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
                 }
                 var severity = d.Severity.ToString().ToLowerInvariant();
                 html.Append("<tr class=\"").Append(severity).Append("\"><td class=\"sev ").Append(severity).Append("\">").Append(severity).Append("</td><td class=\"mono\">")
-                    .Append(HtmlText.Escape(d.Code)).Append("</td><td class=\"mono\">").Append(HtmlText.Escape(d.Location.ToString())).Append("</td><td>")
-                    .Append(HtmlText.Escape(d.Message)).Append(d.Count > 1 ? " (\u00D7" + d.Count + ")" : "").Append("</td><td>").Append(HtmlText.Escape(d.Action)).Append("</td></tr>");
+                    .Append(HtmlText.Escape(d.Code)).Append("</td>");
+                Where(html, d.Location, folder);
+                html.Append("<td>").Append(HtmlText.Escape(Shorten(d.Message, folder))).Append(d.Count > 1 ? " (\u00D7" + d.Count + ")" : "").Append("</td><td>").Append(HtmlText.Escape(d.Action)).Append("</td></tr>");
             }
             html.Append(any ? "</tbody></table>\n" : "<p class=\"meta\">None.</p>\n");
         }
@@ -199,7 +244,8 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             {
                 if (f.Diagnostics.Count == 0) continue;
                 html.Append("<h3 class=\"mono\">").Append(HtmlText.Escape(f.Path)).Append("</h3>\n");
-                DiagnosticsTable(html, f.Diagnostics);
+                var cut = Math.Max(f.Path.LastIndexOf('/'), f.Path.LastIndexOf('\\'));
+                DiagnosticsTable(html, f.Diagnostics, cut > 0 ? f.Path.Substring(0, cut) : "");
             }
             html.Append("</section>\n");
         }
