@@ -116,6 +116,21 @@ namespace MaterialConverter.Tests.Report
         }
 
         [Test]
+        public void GivenTheSamples_ThenEachMapStatementIsListedOnceAndLocationsAreRelativeToTheMaterialFolder()
+        {
+            var doc = SamplesReport(out _);
+            var skin = doc.QuerySelectorAll("section.material").First(s => s.GetAttribute("data-material") == "Skin");
+            var rows = skin.QuerySelectorAll("table.source-properties tbody tr").ToList();
+            Assert.That(rows.Count(r => r.Children[0].TextContent == "map_Kd"), Is.EqualTo(1));
+            foreach (var row in rows)
+            {
+                var where = row.Children[2];
+                Assert.That(where.TextContent, Does.Not.Contain("/"), "shown relative to the material's folder");
+                Assert.That(where.GetAttribute("title"), Does.EndWith(where.TextContent), "the full path stays in the tooltip");
+            }
+        }
+
+        [Test]
         public void GivenTheSamples_ThenThePageIsSelfContained()
         {
             var doc = SamplesReport(out _);
