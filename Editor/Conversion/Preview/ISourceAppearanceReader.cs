@@ -4,7 +4,7 @@ namespace MaterialConverter.Preview
 {
     /// <summary>
     /// Turns one source format's materials into their own shading model for the source-side swatch. One per format
-    /// (MTL here; FBX, glTF and Unity materials add theirs to <see cref="SourceSwatchRenderer.Default"/>).
+    /// (MTL and FBX here; glTF and Unity materials add theirs to <see cref="SourceSwatchRenderer.Default"/>).
     /// </summary>
     public interface ISourceAppearanceReader
     {
