@@ -71,6 +71,7 @@ namespace MaterialConverter.Preview
             var phong = new PhongMaterial(m.Name)
             {
                 Illum = lambert ? 1 : 2,
+                ModelLabel = lambert ? "FBX Lambert" : "FBX Phong",
                 Diffuse = Diffuse(v),
                 Emission = Emission(v),
                 Dissolve = Dissolve(v, exporter),

@@ -15,6 +15,8 @@ namespace MaterialConverter.Preview
         }
 
         public string Name { get; }
+        /// <summary>The application model it stands for, as the swatch names it ("FBX Phong"); null names the MTL illum model.</summary>
+        public string? ModelLabel { get; set; }
         /// <summary>The MTL illumination model (0 colour only, 1 diffuse, 2 Blinn-Phong highlights, 3+ reflection, 4/6/7/9 glass).</summary>
         public int Illum { get; set; } = 2;
         public SurfaceInput? Diffuse { get; set; }

@@ -14,6 +14,7 @@ namespace MaterialConverter.Preview
     internal sealed class PhongSurfaceShader : ISwatchShader
     {
         private readonly int m_Illum;
+        private readonly string? m_Label;
         private readonly ChannelSampler m_Kd, m_Ks, m_Ns, m_D, m_Ke, m_Tf, m_Ni;
         private readonly bool m_HasDissolve, m_HasEmission;
         private readonly NormalPerturbation m_Normals;
@@ -21,6 +22,7 @@ namespace MaterialConverter.Preview
         public PhongSurfaceShader(PhongMaterial material, PreviewContext context)
         {
             m_Illum = material.Illum;
+            m_Label = material.ModelLabel;
             m_Kd = ChannelSampler.For(material.Diffuse, 0.8f, context);
             m_Ks = ChannelSampler.For(material.Specular, 0f, context);
             m_Ns = ChannelSampler.For(material.Exponent, 0f, context);
@@ -33,7 +35,7 @@ namespace MaterialConverter.Preview
             m_Normals = new NormalPerturbation(material.Normal, material.Bump, context);
         }
 
-        public string Model => "Blinn-Phong (MTL illum " + m_Illum + ")";
+        public string Model => "Blinn-Phong (" + (m_Label ?? "MTL illum " + m_Illum) + ")";
 
         private bool IsGlass => m_Illum == 4 || m_Illum == 6 || m_Illum == 7 || m_Illum == 9;
         private bool Refracts => m_Illum == 6 || m_Illum == 7;

@@ -62,8 +62,8 @@ namespace MaterialConverter.Tests.Preview
             Assert.That(b.Phong!.Illum, Is.EqualTo(1));
             Assert.That(b.Phong.Specular, Is.Null);
             var phongSwatch = Render(phong);
-            Assert.That(phongSwatch.Model, Does.StartWith("Blinn-Phong").And.Contain("illum 2"));
-            Assert.That(Render(lambert).Model, Does.Contain("illum 1"));
+            Assert.That(phongSwatch.Model, Is.EqualTo("Blinn-Phong (FBX Phong)"));
+            Assert.That(Render(lambert).Model, Is.EqualTo("Blinn-Phong (FBX Lambert)"));
             Assert.That(MaxLuminance(phongSwatch), Is.GreaterThan(MaxLuminance(Render(lambert)) + 0.3), "the Phong highlight");
         }
 
