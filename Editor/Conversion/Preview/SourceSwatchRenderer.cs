@@ -17,7 +17,10 @@ namespace MaterialConverter.Preview
         }
 
         /// <summary>Every format this version previews.</summary>
-        public static SourceSwatchRenderer Default { get; } = new SourceSwatchRenderer(new ISourceAppearanceReader[] { new MtlSourceAppearance(), new FbxSourceAppearance() });
+        public static SourceSwatchRenderer Default { get; } = new SourceSwatchRenderer(new ISourceAppearanceReader[]
+        {
+            new MtlSourceAppearance(), new FbxSourceAppearance(), new GltfSourceAppearance(),
+        });
 
         /// <summary>The source appearance, or null when no reader knows the format.</summary>
         public SourceAppearance? Describe(SourceMaterial source)
