@@ -38,7 +38,7 @@ namespace MaterialConverter.Tests.Gltf
             Assert.That(s.Metalness!.Constant, Is.EqualTo(new[] { 1f }), "glTF's metallicFactor defaults to 1");
             Assert.That(s.SpecularRoughness!.Constant, Is.EqualTo(new[] { 1f }), "glTF's roughnessFactor defaults to 1");
             Assert.That(s.SpecularIor!.Constant, Is.EqualTo(new[] { 1.5f }));
-            Assert.That(s.BaseColor, Is.Null);
+            Assert.That(s.BaseColor!.Constant, Is.EqualTo(new[] { 1f, 1f, 1f }), "glTF's baseColorFactor defaults to white; Octane's albedo default is 0.7");
         }
 
         [Test]

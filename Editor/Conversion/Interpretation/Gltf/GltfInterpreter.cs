@@ -72,7 +72,7 @@ namespace MaterialConverter.Interpretation.Gltf
             var color = BaseColorInput(m, s);
             s.BaseColor = SurfaceInput.Color(0, 0, 0, new ValueOrigin("KHR_materials_unlit", at));
             s.SpecularWeight = SurfaceInput.Scalar(0, new ValueOrigin("KHR_materials_unlit", at));
-            s.EmissionColor = color ?? SurfaceInput.Color(1, 1, 1, new ValueOrigin("KHR_materials_unlit (default base colour)", at));
+            s.EmissionColor = color;
             s.EmissionStrength = SurfaceInput.Scalar(1, new ValueOrigin("KHR_materials_unlit", at));
             s.Diagnostics.Add(Severity.Approximated, GltfInterpretationCodes.UnlitAsEmission, at,
                 "'" + m.Name + "' is unlit (KHR_materials_unlit); Octane has no unlit surface.",
@@ -89,12 +89,21 @@ namespace MaterialConverter.Interpretation.Gltf
             s.SpecularIor = SurfaceInput.Scalar(k_DefaultIor, new ValueOrigin("glTF dielectric IOR 1.5 (Appendix B)", m.Location));
         }
 
-        /// <summary>baseColorFactor.rgb x baseColorTexture.rgb (sRGB), §3.9.2; null when both are defaults.</summary>
-        private static SurfaceInput? BaseColorInput(SourceMaterial m, SurfaceDescription s)
+        /// <summary>
+        /// baseColorFactor.rgb x baseColorTexture.rgb (sRGB), §3.9.2, always explicit: glTF's default is white and Octane's
+        /// albedo default 0.7. With a texture the factor stays as the constant (white adds no node), so an image that is
+        /// missing falls back to the factor, not to Octane's default.
+        /// </summary>
+        private static SurfaceInput BaseColorInput(SourceMaterial m, SurfaceDescription s)
         {
+            const string name = "pbrMetallicRoughness.baseColorFactor";
             var texture = m.FindTexture("pbrMetallicRoughness.baseColorTexture");
-            var factor = Vector(m, s, "pbrMetallicRoughness.baseColorFactor", new[] { 1f, 1f, 1f, 1f }, 0, 1);
-            return ColorInput(m, s, "pbrMetallicRoughness.baseColorFactor", new[] { factor[0], factor[1], factor[2] }, texture, ColorSpace.Srgb, true);
+            var factor = Vector(m, s, name, new[] { 1f, 1f, 1f, 1f }, 0, 1);
+            var property = m.Find(name);
+            if (texture == null)
+                return SurfaceInput.Color(factor[0], factor[1], factor[2], property != null ? Origin(property) : new ValueOrigin(name + " (default white)", m.Location));
+            return SurfaceInput.Product(new[] { factor[0], factor[1], factor[2] }, TextureOf(texture, ColorSpace.Srgb, TextureChannel.Default, s),
+                new ValueOrigin(property == null ? texture.Slot : name + " x " + texture.Slot, texture.Location));
         }
 
         /// <summary>
