@@ -63,6 +63,17 @@ namespace MaterialConverter.Tests.Unity
         }
 
         [Test]
+        public void Standard_WithoutAColourProperty_WritesTheShadersWhiteExplicitly_AlsoBesideAMap()
+        {
+            // Octane's albedo default is 0.7: leaving white implicit would darken the material, or a map whose file is missing.
+            var plain = new SnapshotBuilder(Standard).Interpret();
+            Assert.That(plain.BaseColor!.Constant, Is.EqualTo(new[] { 1f, 1f, 1f }));
+            var mapped = new SnapshotBuilder(Standard).T("_MainTex", "albedo.png").Interpret();
+            Assert.That(mapped.BaseColor!.Constant, Is.EqualTo(new[] { 1f, 1f, 1f }));
+            Assert.That(File(mapped.BaseColor), Is.EqualTo("albedo.png"));
+        }
+
+        [Test]
         public void Standard_Glossiness_GivesRoughnessOneMinusIt()
         {
             var s = new SnapshotBuilder(Standard).F("_Glossiness", 0.7).Interpret();

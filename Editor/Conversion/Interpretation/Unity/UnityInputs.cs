@@ -136,20 +136,20 @@ namespace MaterialConverter.Interpretation.Unity
             }
         }
 
-        /// <summary>colour x map (the map in the usual colour-map space); null when neither is set. Colour constants are linear.</summary>
-        public SurfaceInput? ColorTimesMap(string colorName, float[]? color, UnityTextureProperty? map, string? tilingFrom)
+        /// <summary>
+        /// colour x map (the map in the usual colour-map space), always explicit: an absent colour is the shader's default
+        /// white, which Octane's defaults (albedo 0.7) do not share. The colour stays beside the map (white adds no node), so a
+        /// map whose file is missing falls back to it. Colour constants are linear.
+        /// </summary>
+        public SurfaceInput ColorTimesMap(string colorName, float[]? color, UnityTextureProperty? map, string? tilingFrom)
         {
             var colorProperty = ColorProperty(colorName);
-            var white = color == null || (color[0] == 1 && color[1] == 1 && color[2] == 1);
-            if (map == null)
-            {
-                // An absent colour property is the shader's default white: nothing to set.
-                if (color == null || (colorProperty == null && white)) return null;
-                return SurfaceInput.Color(color[0], color[1], color[2], new ValueOrigin(colorName, colorProperty?.Location ?? Material.Location));
-            }
+            var constant = color == null ? new[] { 1f, 1f, 1f } : new[] { color[0], color[1], color[2] };
+            var origin = colorProperty != null ? colorName : colorName + " (shader default white)";
+            if (map == null) return SurfaceInput.Color(constant[0], constant[1], constant[2], new ValueOrigin(origin, colorProperty?.Location ?? Material.Location));
             var texture = Texture(map, ColorSpace.Srgb, TextureChannel.Default, tilingFrom);
-            if (white) return SurfaceInput.FromTexture(texture, new ValueOrigin(map.Name, map.Location));
-            return SurfaceInput.Product(new[] { color![0], color[1], color[2] }, texture, new ValueOrigin(colorName + " x " + map.Name, map.Location));
+            var white = constant[0] == 1 && constant[1] == 1 && constant[2] == 1;
+            return SurfaceInput.Product(constant, texture, new ValueOrigin(white ? map.Name : colorName + " x " + map.Name, map.Location));
         }
 
         /// <summary>

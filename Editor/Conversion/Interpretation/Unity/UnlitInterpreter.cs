@@ -19,7 +19,7 @@ namespace MaterialConverter.Interpretation.Unity
             var i = new UnityInputs(m, s, mapName);
             var map = i.Bound(mapName);
             var color = i.Linear(colorName) ?? new[] { 1f, 1f, 1f, 1f };
-            s.EmissionColor = i.ColorTimesMap(colorName, color, map, mapName) ?? SurfaceInput.Color(1, 1, 1, new ValueOrigin(colorName + " (default white)", m.Location));
+            s.EmissionColor = i.ColorTimesMap(colorName, color, map, mapName);
             s.EmissionStrength = SurfaceInput.Scalar(1, s.EmissionColor.Origin);
             s.BaseColor = SurfaceInput.Color(0, 0, 0, new ValueOrigin("unlit", m.Location));
             s.SpecularWeight = SurfaceInput.Scalar(0, new ValueOrigin("unlit", m.Location));
