@@ -17,7 +17,7 @@ namespace MaterialConverter.Preview
         }
 
         /// <summary>Every format this version previews.</summary>
-        public static SourceSwatchRenderer Default { get; } = new SourceSwatchRenderer(new ISourceAppearanceReader[] { new MtlSourceAppearance() });
+        public static SourceSwatchRenderer Default { get; } = new SourceSwatchRenderer(new ISourceAppearanceReader[] { new MtlSourceAppearance(), new UnitySourceAppearance() });
 
         /// <summary>The source appearance, or null when no reader knows the format.</summary>
         public SourceAppearance? Describe(SourceMaterial source)
