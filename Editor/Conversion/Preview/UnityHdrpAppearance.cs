@@ -21,15 +21,10 @@ namespace MaterialConverter.Preview
             var s = new SurfaceDescription(m.Name) { Flavour = m.Flavour, Interpretation = "Unity HDRP Lit" };
             var baseMap = p.Texture(k_Main);
             var color = p.Color("_BaseColor", new[] { 1f, 1f, 1f, 1f });
-            var white = color[0] == 1 && color[1] == 1 && color[2] == 1;
-            if (baseMap != null)
-            {
-                var texture = p.Map(baseMap, ColorSpace.Srgb, TextureChannel.Default);
-                s.BaseColor = white ? SurfaceInput.FromTexture(texture, p.Origin(k_Main)) : SurfaceInput.Product(new[] { color[0], color[1], color[2] }, texture, p.Origin("_BaseColor x " + k_Main));
-            }
-            else if (!white) s.BaseColor = SurfaceInput.Color(color[0], color[1], color[2], p.Origin("_BaseColor"));
+            s.BaseColor = p.Tinted(color, baseMap, "_BaseColor");
             s.SpecularIor = SurfaceInput.Scalar(1.5f, p.Origin("HDRP dielectric F0 0.04"));
             MaskMap(p, s);
+            if (p.Feature("_MATERIAL_FEATURE_SPECULAR_COLOR", p.Float("_MaterialID", 1) == 4)) SpecularColor(p, s, color, baseMap);
 
             var normal = p.Texture("_NormalMap");
             if (normal != null && p.Float("_NormalMapSpace", 0) == 0 && p.Feature("_NORMALMAP", true))
@@ -65,6 +60,17 @@ namespace MaterialConverter.Preview
         }
 
         /// <summary>
+        /// _MaterialID 4 (Specular Color): F0 is _SpecularColor (default white) x _SpecularColorMap.rgb, no metallic; with
+        /// _EnergyConservingSpecularColor (default 1) the diffuse loses max F0. Drawn by <see cref="UnitySpecularColor"/>.
+        /// </summary>
+        private static void SpecularColor(UnitySourceProperties p, SurfaceDescription s, float[] baseColor, SourceTexture? baseMap)
+        {
+            s.Metalness = SurfaceInput.Scalar(0, p.Origin("HDRP Specular Color"));
+            var f0 = p.Color("_SpecularColor", new[] { 1f, 1f, 1f, 1f });
+            UnitySpecularColor.Apply(p, s, baseColor, baseMap, f0, p.Texture("_SpecularColorMap"), "_SpecularColor", p.Float("_EnergyConservingSpecularColor", 1) != 0);
+        }
+
+        /// <summary>
         /// _EmissiveColor x _EmissiveColorMap (keyword _EMISSIVE_COLOR_MAP), times the base colour with _AlbedoAffectEmissive: the
         /// base map too when there is no emissive map (two maps cannot multiply in one input, so then only _BaseColor). HDRP's
         /// emission is in nits under its exposure; the swatch takes the value as radiance.
@@ -86,7 +92,7 @@ namespace MaterialConverter.Preview
 
         /// <summary>
         /// _SurfaceType 1 (keyword _SURFACE_TYPE_TRANSPARENT) blends by alpha = _BaseColor.a x _BaseColorMap.a. _BlendMode 0 (Alpha)
-        /// keeps the highlights unless _EnableBlendModePreserveSpecularLighting is 0 (keyword _BLENDMODE_PRESERVE_SPECULAR_LIGHTING),
+        /// keeps the highlights unless _EnableBlendModePreserveSpecularLighting (default 1) is 0,
         /// 4 (premultiply) always keeps them, 1 (additive) draws as a fade. With a refraction model (_REFRACTION_PLANE / SPHERE / THIN)
         /// the see-through part refracts with _Ior, tinted by _TransmittanceColor. _AlphaCutoffEnable cuts at _AlphaCutoff.
         /// </summary>
@@ -107,7 +113,8 @@ namespace MaterialConverter.Preview
                 return;
             }
             var blend = p.Float("_BlendMode", 0);
-            var preserve = p.Feature("_BLENDMODE_PRESERVE_SPECULAR_LIGHTING", p.Float("_EnableBlendModePreserveSpecularLighting", 1) == 1);
+            // Current HDRP reads the property at run time (no keyword); older versions compiled _BLENDMODE_PRESERVE_SPECULAR_LIGHTING.
+            var preserve = p.Has("_EnableBlendModePreserveSpecularLighting") ? p.Float("_EnableBlendModePreserveSpecularLighting", 1) == 1 : !p.HasKeywords || p.Keyword("_BLENDMODE_PRESERVE_SPECULAR_LIGHTING");
             var keepsSpecular = blend == 4 || (blend == 0 && preserve);
             p.Alpha(s, alpha, baseMap, transparent, keepsSpecular, cutoff);
         }

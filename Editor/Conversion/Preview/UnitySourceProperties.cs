@@ -52,18 +52,20 @@ namespace MaterialConverter.Preview
             return (float)numbers[0];
         }
 
-        /// <summary>RGBA as the shader receives it: RGB linear (a gamma-stored colour linearised), alpha as stored; each missing or non-finite component from <paramref name="fallback"/>.</summary>
-        public float[] Color(string name, float[] fallback)
+        /// <summary>
+        /// RGBA as the shader receives it: RGB linear (a gamma-stored colour linearised), alpha as stored. Each missing or
+        /// non-finite component comes from <paramref name="stored"/>, the shader's declared default, which ShaderLab states in the
+        /// same encoding as the stored value (gamma unless [HDR]).
+        /// </summary>
+        public float[] Color(string name, float[] stored)
         {
             var numbers = m_Source.Find(name)?.Value.Numbers;
-            var c = (float[])fallback.Clone();
-            if (numbers == null || numbers.Length < 3) return c;
-            var hdr = m_HdrColors.Contains(name);
-            for (var i = 0; i < 4 && i < numbers.Length; i++)
-            {
-                if (!IsFinite(numbers[i])) continue;
-                c[i] = i < 3 && !hdr ? GammaToLinear(numbers[i]) : (float)numbers[i];
-            }
+            var c = (float[])stored.Clone();
+            if (numbers != null && numbers.Length >= 3)
+                for (var i = 0; i < 4 && i < numbers.Length; i++)
+                    if (IsFinite(numbers[i])) c[i] = (float)numbers[i];
+            if (!m_HdrColors.Contains(name))
+                for (var i = 0; i < 3; i++) c[i] = GammaToLinear(c[i]);
             return c;
         }
 
@@ -150,6 +152,15 @@ namespace MaterialConverter.Preview
             s.Opacity = map == null ? SurfaceInput.Scalar(Clamp01(alpha), Origin("alpha"))
                 : SurfaceInput.Product(new[] { Clamp01(alpha) }, Map(map, ColorSpace.Linear, TextureChannel.Alpha), Origin("alpha x " + map.Slot + ".a"));
             s.OpacityCutoff = cutoff;
+        }
+
+        /// <summary>colour x map (an sRGB colour map unless its importer says otherwise); null for no map and the colour white.</summary>
+        public SurfaceInput? Tinted(float[] color, SourceTexture? map, string name)
+        {
+            var white = color[0] == 1 && color[1] == 1 && color[2] == 1;
+            if (map == null) return white ? null : SurfaceInput.Color(color[0], color[1], color[2], Origin(name));
+            var texture = Map(map, ColorSpace.Srgb, TextureChannel.Default);
+            return white ? SurfaceInput.FromTexture(texture, Origin(map.Slot)) : SurfaceInput.Product(new[] { color[0], color[1], color[2] }, texture, Origin(name + " x " + map.Slot));
         }
 
         public static float Clamp01(float v) => float.IsNaN(v) ? 0 : v < 0 ? 0 : v > 1 ? 1 : v;

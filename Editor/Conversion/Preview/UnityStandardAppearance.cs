@@ -1,4 +1,3 @@
-using System;
 using MaterialConverter.Model;
 
 namespace MaterialConverter.Preview
@@ -13,8 +12,6 @@ namespace MaterialConverter.Preview
     {
         /// <summary>Standard and URP's dielectric reflectance, unity_ColorSpaceDielectricSpec / kDielectricSpec: F0 0.04, i.e. IOR 1.5.</summary>
         private const float k_DielectricIor = 1.5f;
-        /// <summary>An IOR whose Fresnel F0 is 1 to float precision, for specular maps that are F0 themselves.</summary>
-        private const float k_MirrorIor = 1e4f;
 
         public static SurfaceDescription Describe(SourceMaterial m, bool urp, bool specularShader, bool complexLit)
         {
@@ -28,7 +25,7 @@ namespace MaterialConverter.Preview
             var smoothnessInAlbedo = p.Feature("_SMOOTHNESS_TEXTURE_ALBEDO_CHANNEL_A", p.Float("_SmoothnessTextureChannel", 0) == 1);
             var specular = specularShader || (urp && p.Feature("_SPECULAR_SETUP", p.Float("_WorkflowMode", 1) == 0));
 
-            s.BaseColor = Tinted(p, color, albedoMap, colorName);
+            s.BaseColor = p.Tinted(color, albedoMap, colorName);
             s.SpecularIor = SurfaceInput.Scalar(k_DielectricIor, p.Origin("dielectric F0 0.04"));
             if (specular) Specular(p, s, urp, color, albedoMap, smoothnessInAlbedo);
             else Metallic(p, s, urp, albedoMap, smoothnessInAlbedo);
@@ -40,7 +37,7 @@ namespace MaterialConverter.Preview
             var emissionColor = p.Color("_EmissionColor", new[] { 0f, 0f, 0f, 1f });
             var emissionMap = p.Texture("_EmissionMap");
             if (p.Feature("_EMISSION", emissionColor[0] > 0 || emissionColor[1] > 0 || emissionColor[2] > 0))
-                s.EmissionColor = Tinted(p, emissionColor, emissionMap, "_EmissionColor") ?? SurfaceInput.Color(emissionColor[0], emissionColor[1], emissionColor[2], p.Origin("_EmissionColor"));
+                s.EmissionColor = p.Tinted(emissionColor, emissionMap, "_EmissionColor") ?? SurfaceInput.Color(emissionColor[0], emissionColor[1], emissionColor[2], p.Origin("_EmissionColor"));
 
             Alpha(p, s, urp, color[3], smoothnessInAlbedo ? null : albedoMap);
             if (complexLit) ClearCoat(p, s);
@@ -68,41 +65,18 @@ namespace MaterialConverter.Preview
         }
 
         /// <summary>
-        /// Specular setup: F0 is _SpecColor (or _SpecGlossMap.rgb) directly, F90 is 1, and the diffuse is albedo x (1 - max(F0))
-        /// (UnityStandardUtils.cginc EnergyConservationBetweenDiffuseAndSpecular; URP's BRDFData does the same). The surface
-        /// model's F0 is F0(IOR) x weight x colour, so a constant F0 of peak P becomes IOR (1 + sqrt P) / (1 - sqrt P), weight 1 and
-        /// colour F0 / P: F0 exact, F90 equal to that colour (1 in its strongest channel, lower in the others for a tinted F0).
-        /// The swatch's diffuse is already reduced by the specular albedo (about 1 - mean(F0)), so the base colour is scaled by
-        /// (1 - max F0) / (1 - mean F0) to match Unity's diffuse at normal incidence. A specular map's per-texel F0 is given with
-        /// an IOR whose F0 is 1 and the map as colour: F0 exact, F90 = F0 (Unity's rise towards 1 at grazing angles is lost).
+        /// Specular setup: F0 is _SpecColor, or _SpecGlossMap.rgb with the map's keyword, and the diffuse is albedo x (1 - max F0)
+        /// (UnityStandardUtils.cginc EnergyConservationBetweenDiffuseAndSpecular; URP's InitializeBRDFData does the same); drawn
+        /// by <see cref="UnitySpecularColor"/>. Smoothness as in the metallic setup, from the specular map's alpha.
         /// </summary>
         private static void Specular(UnitySourceProperties p, SurfaceDescription s, bool urp, float[] albedo, SourceTexture? albedoMap, bool smoothnessInAlbedo)
         {
             var map = p.Texture("_SpecGlossMap");
             var mapOn = map != null && p.Feature(urp ? "_METALLICSPECGLOSSMAP" : "_SPECGLOSSMAP", true);
             s.Metalness = SurfaceInput.Scalar(0, p.Origin("specular setup"));
-            if (mapOn)
-            {
-                s.SpecularIor = SurfaceInput.Scalar(k_MirrorIor, p.Origin("_SpecGlossMap is F0 (IOR of F0 1)"));
-                s.SpecularColor = SurfaceInput.FromTexture(p.Map(map!, ColorSpace.Srgb, TextureChannel.Default), p.Origin("_SpecGlossMap.rgb"));
-            }
-            else
-            {
-                var f0 = p.Color("_SpecColor", new[] { 0.2f, 0.2f, 0.2f, 1f });
-                for (var i = 0; i < 3; i++) f0[i] = UnitySourceProperties.Clamp01(f0[i]);
-                var peak = Math.Min(Math.Max(f0[0], Math.Max(f0[1], f0[2])), 0.999f);
-                if (peak <= 0)
-                    s.SpecularWeight = SurfaceInput.Scalar(0, p.Origin("_SpecColor black"));
-                else
-                {
-                    var root = (float)Math.Sqrt(peak);
-                    s.SpecularIor = SurfaceInput.Scalar((1 + root) / (1 - root), p.Origin("_SpecColor peak as F0"));
-                    s.SpecularColor = SurfaceInput.Color(Math.Min(1, f0[0] / peak), Math.Min(1, f0[1] / peak), Math.Min(1, f0[2] / peak), p.Origin("_SpecColor / its peak"));
-                    var mean = (f0[0] + f0[1] + f0[2]) / 3;
-                    var scale = (1 - peak) / (1 - mean);
-                    s.BaseColor = Tinted(p, new[] { albedo[0] * scale, albedo[1] * scale, albedo[2] * scale, albedo[3] }, albedoMap, "albedo x (1 - max F0)");
-                }
-            }
+            // The map replaces _SpecColor (SpecularGloss, SampleMetallicSpecGloss): it is not a tint.
+            var f0 = mapOn ? new[] { 1f, 1f, 1f, 1f } : p.Color("_SpecColor", new[] { 0.2f, 0.2f, 0.2f, 1f });
+            UnitySpecularColor.Apply(p, s, albedo, albedoMap, f0, mapOn ? map : null, "_SpecColor", true);
             s.SpecularRoughness = Roughness(p, urp, mapOn ? map : null, albedoMap, smoothnessInAlbedo);
         }
 
@@ -163,15 +137,6 @@ namespace MaterialConverter.Preview
             s.CoatRoughness = mapOn ? p.Affine(map!, ColorSpace.Linear, TextureChannel.Green, 1, 1 - smoothness, "1 - _ClearCoatMap.g x _ClearCoatSmoothness")
                 : SurfaceInput.Scalar(1 - smoothness, p.Origin("1 - _ClearCoatSmoothness"));
             s.CoatIor = SurfaceInput.Scalar(k_DielectricIor, p.Origin("URP clear coat F0 0.04"));
-        }
-
-        /// <summary>colour x map (an sRGB colour map unless its importer says otherwise); null for no map and the colour white.</summary>
-        private static SurfaceInput? Tinted(UnitySourceProperties p, float[] color, SourceTexture? map, string name)
-        {
-            var white = color[0] == 1 && color[1] == 1 && color[2] == 1;
-            if (map == null) return white ? null : SurfaceInput.Color(color[0], color[1], color[2], p.Origin(name));
-            var texture = p.Map(map, ColorSpace.Srgb, TextureChannel.Default);
-            return white ? SurfaceInput.FromTexture(texture, p.Origin(map.Slot)) : SurfaceInput.Product(new[] { color[0], color[1], color[2] }, texture, p.Origin(name + " x " + map.Slot));
         }
     }
 }

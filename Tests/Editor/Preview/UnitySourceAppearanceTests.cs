@@ -158,7 +158,7 @@ namespace MaterialConverter.Tests.Preview
             var grey = Surface(new SnapshotBuilder("Standard (Specular setup)"));
             var black = Surface(new SnapshotBuilder("Standard (Specular setup)").C("_SpecColor", 0, 0, 0));
 
-            Assert.That(F0(grey.SpecularIor!.ScalarOr(0)), Is.EqualTo(0.2f).Within(1e-4f), "_SpecColor's default (0.2, 0.2, 0.2) as the shader receives it");
+            Assert.That(F0(grey.SpecularIor!.ScalarOr(0)), Is.EqualTo(Linear(0.2)).Within(1e-4f), "_SpecColor's default (0.2, 0.2, 0.2) is gamma, like a stored value");
             Assert.That(black.SpecularWeight!.ScalarOr(-1), Is.EqualTo(0f));
         }
 
@@ -257,6 +257,16 @@ namespace MaterialConverter.Tests.Preview
 
             Assert.That(s.EmissionColor!.Constant![0], Is.EqualTo(3 * Linear(0.5)).Within(1e-4f));
             Assert.That(System.IO.Path.GetFileName(s.EmissionColor.Texture!.Path), Is.EqualTo("b.png"));
+        }
+
+        [Test]
+        public void GivenHdrpSpecularColorType_ThenF0IsSpecularColor_AndTheMaskMapsMetalIsNotUsed()
+        {
+            var s = Surface(new SnapshotBuilder("HDRP/Lit").F("_MaterialID", 4).C("_SpecularColor", 0.5, 0.5, 0.5).F("_Metallic", 1));
+
+            Assert.That(s.Metalness!.ScalarOr(-1), Is.EqualTo(0f));
+            Assert.That(F0(s.SpecularIor!.ScalarOr(0)), Is.EqualTo(Linear(0.5)).Within(1e-4f));
+            Assert.That(s.BaseColor?.Constant?[0] ?? 1f, Is.EqualTo(1f).Within(1e-5f), "grey F0: (1 - max) / (1 - mean) is 1, so the base stays white");
         }
 
         [Test]
