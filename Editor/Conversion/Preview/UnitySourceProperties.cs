@@ -141,16 +141,17 @@ namespace MaterialConverter.Preview
         public void Alpha(SurfaceDescription s, float alpha, SourceTexture? map, bool blended, bool keepsSpecular, float? cutoff)
         {
             if (!blended && cutoff == null) return;
+            alpha = Clamp01(alpha);
             if (blended && keepsSpecular && cutoff == null)
             {
                 s.TransmissionWeight = map == null
-                    ? SurfaceInput.Scalar(Clamp01(1 - alpha), Origin("1 - alpha (highlights kept)"))
+                    ? SurfaceInput.Scalar(1 - alpha, Origin("1 - alpha (highlights kept)"))
                     : Affine(map, ColorSpace.Linear, TextureChannel.Alpha, 1, 1 - alpha, "1 - alpha x " + map.Slot + ".a (highlights kept)");
                 s.ThinWalled = true;
                 return;
             }
-            s.Opacity = map == null ? SurfaceInput.Scalar(Clamp01(alpha), Origin("alpha"))
-                : SurfaceInput.Product(new[] { Clamp01(alpha) }, Map(map, ColorSpace.Linear, TextureChannel.Alpha), Origin("alpha x " + map.Slot + ".a"));
+            s.Opacity = map == null ? SurfaceInput.Scalar(alpha, Origin("alpha"))
+                : SurfaceInput.Product(new[] { alpha }, Map(map, ColorSpace.Linear, TextureChannel.Alpha), Origin("alpha x " + map.Slot + ".a"));
             s.OpacityCutoff = cutoff;
         }
 
