@@ -19,7 +19,7 @@ namespace MaterialConverter.Preview
         /// <summary>Every format this version previews.</summary>
         public static SourceSwatchRenderer Default { get; } = new SourceSwatchRenderer(new ISourceAppearanceReader[]
         {
-            new MtlSourceAppearance(), new FbxSourceAppearance(), new GltfSourceAppearance(),
+            new MtlSourceAppearance(), new FbxSourceAppearance(), new GltfSourceAppearance(), new UnitySourceAppearance(),
         });
 
         /// <summary>The source appearance, or null when no reader knows the format.</summary>
