@@ -23,20 +23,6 @@ namespace MaterialConverter.Preview
             return r * r;
         }
 
-        /// <summary>
-        /// The split-sum environment BRDF scale and bias (A, B) for F0 (Karis 2014, "Physically Based Shading on Mobile"):
-        /// the reflectance of a GGX lobe is F0 x A + F90 x B; A + B is the single-scattering albedo used for energy compensation.
-        /// </summary>
-        public static Vector2 EnvironmentBrdf(float roughness, float nv)
-        {
-            var rx = roughness * -1 + 1;
-            var ry = roughness * -0.0275f + 0.0425f;
-            var rz = roughness * -0.572f + 1.04f;
-            var rw = roughness * 0.022f - 0.04f;
-            var a004 = Math.Min(rx * rx, MathF.Exp(-6.4324f * nv)) * rx + ry;
-            return new Vector2(a004 * -1.04f + rz, a004 * 1.04f + rw);
-        }
-
         /// <summary>Qualitative Oren-Nayar (Oren and Nayar 1994) relative to Lambert, in the vector form without angles.</summary>
         public static float OrenNayar(Vector3 n, Vector3 l, Vector3 v, float nl, float nv, float sigma)
         {

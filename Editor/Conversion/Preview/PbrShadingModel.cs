@@ -21,9 +21,13 @@ namespace MaterialConverter.Preview
         public static readonly PbrShadingModel Principled = new PbrShadingModel(
             "Blender Principled BSDF (multiscatter GGX, Lambert)", DiffuseModel.Lambert, true, true, 0.8f, 0.5f, false);
 
-        /// <summary>The glTF 2.0 metal-rough BRDF (spec appendix B): single-scatter GGX, Lambert, hard alpha cut-outs.</summary>
+        /// <summary>
+        /// The glTF 2.0 metal-rough BRDF (spec appendix B): GGX, Lambert, hard alpha cut-outs. With the energy compensation the
+        /// specification points viewers to (Turquin 2019) and that three.js, Filament, Babylon.js and Blender apply: without
+        /// it a rough white metal, glTF's default material, would lose two thirds of its light at normal incidence.
+        /// </summary>
         public static readonly PbrShadingModel Gltf = new PbrShadingModel(
-            "glTF 2.0 metal-rough BRDF (GGX, Lambert)", DiffuseModel.Lambert, false, true, 1f, 1f, true);
+            "glTF 2.0 metal-rough BRDF (GGX energy compensated, Lambert)", DiffuseModel.Lambert, true, true, 1f, 1f, true);
 
         public PbrShadingModel(string name, DiffuseModel diffuse, bool energyPreserving, bool keepsSpecularColor,
             float defaultBase, float defaultRoughness, bool honoursOpacityCutoff)

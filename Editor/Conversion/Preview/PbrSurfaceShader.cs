@@ -84,7 +84,7 @@ namespace MaterialConverter.Preview
             var f90Dielectric = specWeight * specTint;
             var f0 = Vector3.Lerp(f0Dielectric, baseColor, metal);
             var f90 = Vector3.Lerp(f90Dielectric, Vector3.One, metal);
-            var env = Brdf.EnvironmentBrdf(rough, nv);
+            var env = GgxReflectance.Lookup(rough, nv);
             var compensation = m_Model.EnergyPreserving ? Vector3.One + f0 * (1 / Math.Max(env.X + env.Y, 0.05f) - 1) : Vector3.One;
             var dielectricAlbedo = Average(f0Dielectric) * env.X + Average(f90Dielectric) * env.Y;
             var under = (1 - metal) * Math.Max(0, 1 - dielectricAlbedo);
@@ -139,7 +139,7 @@ namespace MaterialConverter.Preview
             }
             if (m_HasCoat)
             {
-                var coatEnv = Brdf.EnvironmentBrdf(coatRough, nv);
+                var coatEnv = GgxReflectance.Lookup(coatRough, nv);
                 var coatAlbedo = coatF0 * coatEnv.X + coatEnv.Y;
                 layer *= Vector3.One - coat * coatAlbedo;
                 top += SwatchScene.Reflection(reflected, coatRough) * coat * coatAlbedo;

@@ -69,18 +69,15 @@ namespace MaterialConverter.Tests.Preview
         }
 
         [Test]
-        public void GivenRougherAndRougherMetals_ThenOnlyOctanesEnergyCompensationSeparatesTheSides()
+        public void GivenRougherAndRougherMetals_ThenBothSidesCompensateTheirEnergyAlike()
         {
-            // The glTF BRDF is single-scattering; Octane's GGX adds the multiply scattered energy back, so a metal looks brighter
-            // converted, the more so the rougher it is. Both sides describe the same values: the gap is the models', not a mistake.
-            var means = new[] { 0.1f, 0.25f, 0.5f, 1f }.Select(roughness =>
+            // Viewers and Octane both add back the energy single-scattering GGX loses, so even a fully rough metal converts faithfully.
+            foreach (var roughness in new[] { 0.1f, 0.25f, 0.5f, 1f })
             {
                 var preview = ConvertAndPreview(MetalRough(0.9f, 0.7f, 0.3f, 1, roughness));
                 TestContext.WriteLine("metal, roughness " + roughness + ": mean dE " + preview.Difference!.Mean.ToString("0.00") + ", p95 " + preview.Difference.P95.ToString("0.00"));
-                Assert.That(MeanLuminance(preview.Converted), Is.GreaterThan(MeanLuminance(preview.Source!)), "roughness " + roughness);
-                return preview.Difference.Mean;
-            }).ToArray();
-            for (var i = 1; i < means.Length; i++) Assert.That(means[i], Is.GreaterThan(means[i - 1]));
+                Assert.That(preview.Difference.Mean, Is.LessThan(1), "roughness " + roughness);
+            }
         }
 
         // ---- core metallic-roughness ----

@@ -120,7 +120,8 @@ namespace MaterialConverter.Tests.Preview
             var metal = Plastic(0.9f, 0.9f, 0.9f, 0.9f);
             metal.Metalness = SurfaceInput.Scalar(1, Origin);
             var preserving = MeanLuminance(SwatchRenderer.Render(metal, PbrShadingModel.Universal, s_NoImages));
-            var single = MeanLuminance(SwatchRenderer.Render(metal, PbrShadingModel.Gltf, s_NoImages));
+            var singleScatter = new PbrShadingModel("single-scatter GGX", DiffuseModel.Lambert, false, false, 0.7f, 0.0632f, false);
+            var single = MeanLuminance(SwatchRenderer.Render(metal, singleScatter, s_NoImages));
             Assert.That(preserving, Is.GreaterThan(single * 1.05));
         }
 
