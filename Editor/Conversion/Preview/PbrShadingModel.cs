@@ -11,11 +11,11 @@ namespace MaterialConverter.Preview
         /// from the dielectric IOR scaled by the specular pin, no specular tint; defaults from the node definition (albedo 0.7, roughness 0.0632, IOR 1.5).
         /// </summary>
         public static readonly PbrShadingModel Universal = new PbrShadingModel(
-            "Octane Universal material (GGX energy preserving, Lambert)", DiffuseModel.Lambert, true, false, 0.7f, 0.0632f, false);
+            "Octane Universal material (GGX energy preserving, Lambert)", DiffuseModel.Lambert, true, false, 0.7f, 0.0632f, true);
 
         /// <summary>Octane Standard surface as the builder writes it: as Universal, but keeping the specular colour.</summary>
         public static readonly PbrShadingModel StandardSurface = new PbrShadingModel(
-            "Octane Standard surface (GGX energy preserving, Lambert)", DiffuseModel.Lambert, true, true, 0.8f, 0.2f, false);
+            "Octane Standard surface (GGX energy preserving, Lambert)", DiffuseModel.Lambert, true, true, 0.8f, 0.2f, true);
 
         /// <summary>Blender's Principled BSDF, which reads the MTL PBR extension: multiscatter GGX, Lambert, base 0.8, roughness 0.5.</summary>
         public static readonly PbrShadingModel Principled = new PbrShadingModel(
@@ -50,7 +50,7 @@ namespace MaterialConverter.Preview
         public float DefaultBase { get; }
         /// <summary>Specular roughness when none is given.</summary>
         public float DefaultRoughness { get; }
-        /// <summary>Whether <see cref="Model.SurfaceDescription.OpacityCutoff"/> cuts hard (glTF MASK) or opacity stays soft (Octane).</summary>
+        /// <summary>Whether <see cref="Model.SurfaceDescription.OpacityCutoff"/> cuts hard (glTF MASK; Octane through the builder's Comparison node) or opacity stays soft.</summary>
         public bool HonoursOpacityCutoff { get; }
 
         public PbrShadingModel WithDiffuse(DiffuseModel diffuse)

@@ -70,7 +70,7 @@ namespace MaterialConverter.Tests.Gltf
             var steering = new HashSet<string>(StringComparer.Ordinal)
             {
                 "alphaMode",   // selects opacity and the cut-out; OpacityCutoff carries alphaCutoff
-                "alphaCutoff", // OpacityCutoff, named by OCB005
+                "alphaCutoff", // OpacityCutoff: the Comparison node on the opacity pin
                 "doubleSided", // SurfaceDescription.DoubleSided, named by OCB008
             };
             var unaccounted = new List<string>();

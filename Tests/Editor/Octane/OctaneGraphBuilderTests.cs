@@ -112,6 +112,26 @@ namespace MaterialConverter.Tests.Octane
         }
 
         [Test]
+        public void GivenAnAlphaCutout_WhenBuilt_ThenOpacityGoesThroughAComparisonAtTheCutoff()
+        {
+            var s = new SurfaceDescription("leaf")
+            {
+                Opacity = SurfaceInput.FromTexture(Texture("/t/leaf.png", ColorSpace.Linear, TextureChannel.Alpha), s_Origin),
+                OpacityCutoff = 0.4f,
+            };
+            var result = OctaneGraphBuilder.Build(s, OctaneTarget.Universal);
+            var compare = result.Material.FindPin("opacity")!.Target!;
+            Assert.That(compare.Type, Is.EqualTo(OctaneNodeTypes.Comparison));
+            Assert.That(compare.FindPin("texture1")!.Target!.Type, Is.EqualTo(OctaneNodeTypes.AlphaImage));
+            Assert.That(Value(compare.FindPin("texture2")!.Inline!)[0], Is.EqualTo(0.4f).Within(1e-6));
+            Assert.That(compare.FindPin("operationType")!.Inline!.Attributes[0].Text, Is.EqualTo("5"), "A >= B: glTF MASK and Unity keep alpha at the cutoff");
+            Assert.That(OctaneGraphValidator.Validate(result.Document).Where(d => d.Severity == Severity.Error), Is.Empty);
+
+            var constant = new SurfaceDescription("c") { Opacity = SurfaceInput.Scalar(0.3f, s_Origin), OpacityCutoff = 0.5f };
+            Assert.That(Value(OctaneGraphBuilder.Build(constant, OctaneTarget.Universal).Material.FindPin("opacity")!.Inline!)[0], Is.EqualTo(0f), "a constant is cut at build time");
+        }
+
+        [Test]
         public void GivenGlass_WhenBuiltAsUniversal_ThenTransmissionIsSetAndAlbedoDarkened()
         {
             var s = new SurfaceDescription("glass")

@@ -66,6 +66,32 @@ namespace MaterialConverter.Octane
             Link(pin, image, constant, false);
         }
 
+        /// <summary>
+        /// A float texture pin cut at <paramref name="cutoff"/>: 1 where the input reaches it, else 0 (an alpha cut-out, glTF
+        /// MASK, Unity's clip). A textured input goes through a Comparison node (A &gt;= B selects texture3, default white,
+        /// else texture4, default black); a constant is cut here.
+        /// </summary>
+        public void Threshold(string pin, SurfaceInput? input, float cutoff, string channel)
+        {
+            if (input == null) return;
+            var image = input.Texture != null ? m_Textures.Scalar(input.Texture, input.Origin, channel) : null;
+            var constant = input.Constant == null ? null : ClampAll(pin, new[] { input.ScalarOr(0) }, input.Origin);
+            if (image == null)
+            {
+                if (constant != null) m_Node.SetPin(pin, OctaneValueNodes.Grayscale(constant[0] >= cutoff ? 1 : 0));
+                return;
+            }
+            var compare = new OctaneNode(OctaneNodeTypes.Comparison, m_Node.Name + " " + pin + " cut-out");
+            compare.Connect("texture1", Source(pin, image, constant, false));
+            compare.SetPin("texture2", OctaneValueNodes.Grayscale(cutoff));
+            compare.SetPin("operationType", OctaneValueNodes.Enum(k_GreaterOrEqual));
+            m_Graph.Add(compare);
+            m_Node.Connect(pin, compare);
+        }
+
+        /// <summary>Comparison's "Greater or equal (A &gt;= B)" operation.</summary>
+        private const int k_GreaterOrEqual = 5;
+
         /// <summary>A PT_FLOAT pin, which takes constants only.</summary>
         public void Constant(string pin, SurfaceInput? input, string channel)
         {
@@ -111,16 +137,18 @@ namespace MaterialConverter.Octane
                 if (constant != null) m_Node.SetPin(pin, ValueNode(constant, color));
                 return;
             }
-            if (constant == null || ValueMath.IsOne(constant))
-            {
-                m_Node.Connect(pin, image);
-                return;
-            }
+            m_Node.Connect(pin, Source(pin, image, constant, color));
+        }
+
+        /// <summary>The image itself, or constant x image through a Multiply node (added to the graph).</summary>
+        private OctaneNode Source(string pin, OctaneNode image, float[]? constant, bool color)
+        {
+            if (constant == null || ValueMath.IsOne(constant)) return image;
             var multiply = new OctaneNode(OctaneNodeTypes.Multiply, m_Node.Name + " " + pin);
             multiply.Connect("texture1", image);
             multiply.SetPin("texture2", ValueNode(constant, color));
             m_Graph.Add(multiply);
-            m_Node.Connect(pin, multiply);
+            return multiply;
         }
 
         /// <summary>Mix texture (38): amount 1 selects texture1 (reference §5, Mix amount), so the mask lays the image over the constant.</summary>

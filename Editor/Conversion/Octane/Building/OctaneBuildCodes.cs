@@ -11,8 +11,6 @@ namespace MaterialConverter.Octane
         public const string ValueClamped = "OCB003";
         /// <summary>A pin takes constants only (PT_FLOAT) but the source gave a texture; the constant part is used.</summary>
         public const string TextureOnConstantPin = "OCB004";
-        /// <summary>A hard alpha cut-out was asked for; Octane opacity has no threshold, so opacity is used as a soft mask.</summary>
-        public const string CutoutAsSoftOpacity = "OCB005";
         /// <summary>A DirectX (Y-) normal map: its green channel is flipped with a Channel inverter node.</summary>
         public const string NormalGreenFlipped = "OCB006";
         /// <summary>The material name holds characters XML cannot carry; they were replaced.</summary>

@@ -8,11 +8,8 @@ namespace MaterialConverter.Octane
     {
         public static void Fill(NodePins pins, SurfaceDescription s, DiagnosticBag diagnostics, string targetName)
         {
-            pins.Scalar("opacity", s.Opacity, "opacity");
-            if (s.OpacityCutoff.HasValue && s.Opacity != null)
-                diagnostics.Add(Severity.Approximated, OctaneBuildCodes.CutoutAsSoftOpacity, s.Opacity.Origin.Location,
-                    "The source asks for an alpha cut-out at " + OctaneText.Format(s.OpacityCutoff.Value) + "; Octane's opacity has no threshold.",
-                    "used the opacity as a soft mask");
+            if (s.OpacityCutoff.HasValue) pins.Threshold("opacity", s.Opacity, s.OpacityCutoff.Value, "opacity");
+            else pins.Scalar("opacity", s.Opacity, "opacity");
 
             if (s.Bump != null)
             {

@@ -50,6 +50,7 @@ namespace MaterialConverter.Octane
                 CreateTexChannelPick(),
                 CreateTexChannelInvert(),
                 CreateTexFalloff(),
+                CreateTexCompare(),
 
                 // Transforms and projections
                 CreateTransformValue(),
@@ -711,6 +712,19 @@ namespace MaterialConverter.Octane
             },
             Array.Empty<OctaneAttributeDefinition>());
 
+        /// <summary>107 Comparison (NT_TEX_COMPARE).</summary>
+        private static OctaneNodeDefinition CreateTexCompare() => new OctaneNodeDefinition(
+            107, "Comparison", "NT_TEX_COMPARE", OctanePinType.Texture,
+            new[]
+            {
+                new OctanePinDefinition("texture1", 238, OctanePinType.Texture, OctaneValueKind.Link),
+                new OctanePinDefinition("texture2", 239, OctanePinType.Texture, OctaneValueKind.Float, defaultText: "0.5", defaultNodeType: 31),
+                new OctanePinDefinition("operationType", 613, OctanePinType.Enum, OctaneValueKind.Enum, defaultText: "0", enumValues: OperationTypeValues(), minVersion: 11000004, defaultNodeType: 57),
+                new OctanePinDefinition("texture3", 337, OctanePinType.Texture, OctaneValueKind.Rgb, defaultText: "1 1 1", min: 0.0, max: 1.0, defaultNodeType: 33),
+                new OctanePinDefinition("texture4", 338, OctanePinType.Texture, OctaneValueKind.Rgb, defaultText: "0 0 0", min: 0.0, max: 1.0, defaultNodeType: 33),
+            },
+            Array.Empty<OctaneAttributeDefinition>());
+
         /// <summary>67 Transform value (NT_TRANSFORM_VALUE).</summary>
         private static OctaneNodeDefinition CreateTransformValue() => new OctaneNodeDefinition(
             67, "Transform value", "NT_TRANSFORM_VALUE", OctanePinType.Transform,
@@ -1032,6 +1046,17 @@ namespace MaterialConverter.Octane
             new OctaneEnumValue(0, "Normal vs. eye ray"),
             new OctaneEnumValue(1, "Normal vs. vector 90deg"),
             new OctaneEnumValue(2, "Normal vs. vector 180deg"),
+        };
+
+        /// <summary>Enum items of 107.operationType (node type.pin name).</summary>
+        private static OctaneEnumValue[] OperationTypeValues() => new[]
+        {
+            new OctaneEnumValue(0, "Less (A < B)"),
+            new OctaneEnumValue(1, "Greater (A > B)"),
+            new OctaneEnumValue(2, "Equal (A == B)"),
+            new OctaneEnumValue(3, "Not equal (A != B)"),
+            new OctaneEnumValue(4, "Less or equal (A <= B)"),
+            new OctaneEnumValue(5, "Greater or equal (A >= B)"),
         };
 
         /// <summary>Enum items of 27.rotationOrder (node type.pin name).</summary>

@@ -55,6 +55,8 @@ namespace MaterialConverter.Octane
         public const int Multiply = 39;
         /// <summary>Mix texture (NT_TEX_MIX).</summary>
         public const int MixTexture = 38;
+        /// <summary>Comparison (NT_TEX_COMPARE): texture3 where texture1 (op) texture2 holds, else texture4.</summary>
+        public const int Comparison = 107;
         /// <summary>Add texture (NT_TEX_ADD).</summary>
         public const int Add = 106;
         /// <summary>Subtract texture (NT_TEX_SUBTRACT).</summary>
