@@ -32,6 +32,7 @@ namespace MaterialConverter.Fuzz
                 var result = MaterialConversion.Convert(material, EffectiveOptions.Defaults, FbxInterpreter.Interpret);
                 count += result.Diagnostics.Count;
                 if (!result.Diagnostics.HasErrors) count += OcsWriter.Write(result.Build.Document).Diagnostics.Count;
+                count += PreviewProbe.Run(result);
             }
             return count;
         }

@@ -50,6 +50,7 @@ namespace MaterialConverter.Fuzz
                 var result = MaterialConversion.Convert(UnityInterpreter.ToSource(snapshot), EffectiveOptions.Defaults, (s, o) => UnityInterpreter.Interpret(snapshot, o));
                 count += result.Diagnostics.Count;
                 if (!result.Diagnostics.HasErrors) count += OcsWriter.Write(result.Build.Document).Diagnostics.Count;
+                count += PreviewProbe.Run(result);
             }
             return count;
         }
@@ -66,6 +67,7 @@ namespace MaterialConverter.Fuzz
                 var result = MaterialConversion.Convert(material, EffectiveOptions.Defaults, GltfInterpreter.Interpret);
                 count += result.Diagnostics.Count;
                 if (!result.Diagnostics.HasErrors) count += OcsWriter.Write(result.Build.Document).Diagnostics.Count;
+                count += PreviewProbe.Run(result);
             }
             return count;
         }

@@ -8,7 +8,7 @@ using MaterialConverter.Readers.Mtl;
 
 namespace MaterialConverter.Fuzz
 {
-    /// <summary>MTL all the way through: read, interpret, build, validate and write every material.</summary>
+    /// <summary>MTL all the way through: read, interpret, build, validate, write and preview every material.</summary>
     public sealed class MtlTarget : FuzzTarget
     {
         public override string Name => "mtl";
@@ -24,6 +24,7 @@ namespace MaterialConverter.Fuzz
                 var result = MaterialConversion.Convert(material, EffectiveOptions.Defaults, (s, o) => MtlInterpreter.Interpret(s, library.HeaderComment, null, o));
                 count += result.Diagnostics.Count;
                 if (!result.Diagnostics.HasErrors) count += OcsWriter.Write(result.Build.Document).Diagnostics.Count;
+                count += PreviewProbe.Run(result);
             }
             return count;
         }

@@ -4,7 +4,7 @@ namespace MaterialConverter.Preview
     public sealed class PreviewSettings
     {
         /// <summary>
-        /// Mean CIEDE2000 above which a conversion is flagged "review suggested". Chosen from the MTL corpus: see
+        /// Mean CIEDE2000 above which a conversion is flagged "review suggested". Chosen from the whole corpus: see
         /// Documentation~/preview-and-report.md, "Choosing the threshold", for the measured distribution.
         /// </summary>
         public const double DefaultReviewThreshold = 6.5;
