@@ -1,4 +1,5 @@
 using System;
+using System.Linq;
 using MaterialConverter.Diagnostics;
 using MaterialConverter.Interpretation.Gltf;
 using MaterialConverter.Model;
@@ -265,13 +266,25 @@ namespace MaterialConverter.Tests.Gltf
         }
 
         [Test]
-        public void GivenKhrMaterialsSpecular_WhenInterpreted_ThenWeightFromAlphaAndColourFromRgbWithOverOneNormalised()
+        public void GivenKhrMaterialsSpecular_WhenInterpreted_ThenWeightFromAlphaColourFromRgbAndAnHdrPeakRaisesTheIor()
         {
             var s = Interpret("{\"extensions\":{\"KHR_materials_specular\":{\"specularFactor\":0.5,\"specularTexture\":{\"index\":1},\"specularColorFactor\":[2,1,0.5]}}}");
 
-            Assert.That(s.SpecularWeight!.Constant, Is.Null, "0.5 x the colour's peak 2 is 1: the map alone");
+            Assert.That(s.SpecularWeight!.Constant, Is.EqualTo(new[] { 0.5f }), "the weight stays within Octane's 0..1");
             Assert.That(s.SpecularWeight.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
             GltfTestSupport.AreClose(s.SpecularColor!.Constant, 1f, 0.5f, 0.25f);
+            // F0 = 0.04 x 2 = 0.08: the IOR (1 + sqrt 0.08) / (1 - sqrt 0.08).
+            Assert.That(s.SpecularIor!.Constant![0], Is.EqualTo(1.7888f).Within(1e-3f));
+        }
+
+        [Test]
+        public void GivenAnHdrSpecularColourBeyondOctanesIorRange_WhenInterpreted_ThenTheHighestIorIsUsedAndSaid()
+        {
+            var s = Interpret("{\"extensions\":{\"KHR_materials_specular\":{\"specularColorFactor\":[25,25,25]}}}");
+
+            Assert.That(s.SpecularWeight!.Constant, Is.EqualTo(new[] { 1f }));
+            Assert.That(s.SpecularIor!.Constant, Is.EqualTo(new[] { 8f }));
+            Assert.That(s.Diagnostics.Any(d => d.Code == GltfInterpretationCodes.SpecularAboveOne && d.Severity == Severity.Approximated), Is.True);
         }
 
         [Test]

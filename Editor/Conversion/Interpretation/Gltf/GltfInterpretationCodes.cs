@@ -35,5 +35,7 @@ namespace MaterialConverter.Interpretation.Gltf
         public const string ExtensionExcluded = "GLTF118";
         /// <summary>An extension or map has no effect as given (volume without transmission, an emissive map with a black factor).</summary>
         public const string NoEffect = "GLTF119";
+        /// <summary>An HDR specularColorFactor asked for more F0 than Octane's IOR range gives, or sits on a transmissive surface.</summary>
+        public const string SpecularAboveOne = "GLTF120";
     }
 }

@@ -43,9 +43,10 @@ namespace MaterialConverter.Interpretation.Gltf
                 Emission(source, s);
                 if (!specGloss)
                 {
-                    Specular(source, s);
+                    var specularPeak = Specular(source, s);
                     Ior(source, s);
                     Transmission(source, s);
+                    SpecularPeak(source, s, specularPeak);
                     Volume(source, s);
                     DiffuseTransmission(source, s);
                     Dispersion(source, s);
@@ -189,29 +190,56 @@ namespace MaterialConverter.Interpretation.Gltf
 
         /// <summary>
         /// KHR_materials_specular: specularFactor x specularTexture.a weights the dielectric F0, specularColorFactor x
-        /// specularColorTexture.rgb (sRGB) tints it, as OpenPBR's specular_weight and specular_color do. A colour above 1 is
-        /// normalised into the weight.
+        /// specularColorTexture.rgb (sRGB) tints it, as OpenPBR's specular_weight and specular_color do. A colour above 1
+        /// (HDR) raises F0 itself: the weight stays within Octane's 0..1 and the colour's peak is left for
+        /// <see cref="SpecularPeak"/> to fold into the IOR once the IOR and transmission are known.
         /// </summary>
-        private static void Specular(SourceMaterial m, SurfaceDescription s)
+        private static float Specular(SourceMaterial m, SurfaceDescription s)
         {
             const string ext = "KHR_materials_specular.";
-            if (m.Find("KHR_materials_specular") == null) return;
+            if (m.Find("KHR_materials_specular") == null) return 1;
             var weightMap = m.FindTexture(ext + "specularTexture");
             var colorMap = m.FindTexture(ext + "specularColorTexture");
             var color = Vector(m, s, ext + "specularColorFactor", new[] { 1f, 1f, 1f }, 0, float.MaxValue);
             var max = Math.Max(color[0], Math.Max(color[1], color[2]));
             var scale = max > 1 ? max : 1;
-            var weight = Factor(m, s, ext + "specularFactor", 1, 0, 1) * scale;
+            var weight = Factor(m, s, ext + "specularFactor", 1, 0, 1);
             s.SpecularWeight = ScalarInputFrom(weight, weightMap, TextureChannel.Alpha, m.Find(ext + "specularFactor"), ext + "specularFactor", m, s);
-            if (scale > 1)
-            {
-                var origin = new ValueOrigin(s.SpecularWeight.Origin.Source + " x peak of " + ext + "specularColorFactor", s.SpecularWeight.Origin.Location);
-                s.SpecularWeight = s.SpecularWeight.Texture == null ? SurfaceInput.Scalar(weight, origin)
-                    : s.SpecularWeight.Constant == null ? SurfaceInput.FromTexture(s.SpecularWeight.Texture, origin)
-                    : SurfaceInput.Product(s.SpecularWeight.Constant, s.SpecularWeight.Texture, origin);
-            }
             if (colorMap != null || color[0] != scale || color[1] != scale || color[2] != scale)
                 s.SpecularColor = ColorInput(m, s, ext + "specularColorFactor", new[] { color[0] / scale, color[1] / scale, color[2] / scale }, colorMap, ColorSpace.Srgb, false);
+            return scale;
+        }
+
+        /// <summary>
+        /// An HDR specularColorFactor multiplies F0 (KHR_materials_specular: F0 = min(F0(ior) x colour, 1)). Octane's specular
+        /// weight is a 0..1 amount, so the peak goes into the IOR instead: the IOR whose Fresnel is the raised F0, up to
+        /// Octane's highest (8, F0 0.6). A refracting surface keeps its IOR, which also bends its light, and drops the boost.
+        /// </summary>
+        private static void SpecularPeak(SourceMaterial m, SurfaceDescription s, float peak)
+        {
+            if (!(peak > 1)) return;
+            var at = m.Find("KHR_materials_specular.specularColorFactor")?.Location ?? m.Location;
+            if ((s.TransmissionWeight?.ScalarOr(0) ?? 0) > 0 || s.TransmissionWeight?.Texture != null)
+            {
+                s.Diagnostics.Add(Severity.Approximated, GltfInterpretationCodes.SpecularAboveOne, at,
+                    "specularColorFactor peaks at " + F(peak) + " (F0 above the IOR's) on a transmissive surface, whose IOR also refracts.",
+                    "kept the IOR; the specular colour's brightness above 1 is not used");
+                return;
+            }
+            var ior = s.SpecularIor?.ScalarOr(k_DefaultIor) ?? k_DefaultIor;
+            var r = (ior - 1) / (ior + 1);
+            var f0 = Math.Min(r * r * peak, 1f);
+            var root = (float)Math.Sqrt(f0);
+            var raised = root >= 1 ? float.PositiveInfinity : (1 + root) / (1 - root);
+            var origin = new ValueOrigin("IOR whose F0 is " + F(f0) + " = F0(ior) x peak " + F(peak) + " of KHR_materials_specular.specularColorFactor", at);
+            if (raised > k_MaxOctaneIor)
+            {
+                s.Diagnostics.Add(Severity.Approximated, GltfInterpretationCodes.SpecularAboveOne, at,
+                    "specularColorFactor peaks at " + F(peak) + ", asking for F0 " + F(f0) + "; Octane's highest IOR, " + F(k_MaxOctaneIor) + ", reflects 0.6.",
+                    "used IOR " + F(k_MaxOctaneIor));
+                raised = k_MaxOctaneIor;
+            }
+            s.SpecularIor = SurfaceInput.Scalar(raised, origin);
         }
 
         private static void Ior(SourceMaterial m, SurfaceDescription s)
