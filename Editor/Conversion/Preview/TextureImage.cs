@@ -12,7 +12,6 @@ namespace MaterialConverter.Preview
         /// <summary>The largest width or height kept; bigger images are reduced by a whole factor.</summary>
         public const int MaxSize = 512;
 
-        private float[]? m_Linear;
         private TexelLevel? m_Level;
         private TexelLevel? m_LinearLevel;
 
@@ -59,27 +58,26 @@ namespace MaterialConverter.Preview
         public static TextureImage Placeholder()
             => new TextureImage(1, 1, new[] { 0.5f, 0.5f, 0.5f, 1f }, false, true);
 
-        /// <summary>The pixels with sRGB decoded to linear light (alpha kept), computed once.</summary>
-        internal float[] LinearPixels
-        {
-            get
-            {
-                if (m_Linear != null) return m_Linear;
-                if (IsLinear) return m_Linear = Pixels;
-                var linear = new float[Pixels.Length];
-                for (var i = 0; i < linear.Length; i++) linear[i] = (i & 3) == 3 ? Pixels[i] : ColorMath.SrgbToLinear(Pixels[i]);
-                return m_Linear = linear;
-            }
-        }
-
         /// <summary>The full-size level of the mip chain, decoded to linear light or as stored; built once.</summary>
         internal TexelLevel Level(bool linear)
         {
             if (linear && m_LinearLevel != null) return m_LinearLevel;
             if (!linear && m_Level != null) return m_Level;
-            var source = linear ? LinearPixels : Pixels;
+            // Decoded straight into the texels: a linear copy of the pixels would only double the memory a cached image holds.
+            var decode = linear && !IsLinear;
+            var p = Pixels;
             var texels = new System.Numerics.Vector4[Width * Height];
-            for (var i = 0; i < texels.Length; i++) texels[i] = new System.Numerics.Vector4(source[i * 4], source[i * 4 + 1], source[i * 4 + 2], source[i * 4 + 3]);
+            for (var i = 0; i < texels.Length; i++)
+            {
+                float r = p[i * 4], g = p[i * 4 + 1], b = p[i * 4 + 2];
+                if (decode)
+                {
+                    r = ColorMath.SrgbToLinear(r);
+                    g = ColorMath.SrgbToLinear(g);
+                    b = ColorMath.SrgbToLinear(b);
+                }
+                texels[i] = new System.Numerics.Vector4(r, g, b, p[i * 4 + 3]);
+            }
             var level = new TexelLevel(Width, Height, texels);
             if (linear) m_LinearLevel = level;
             else m_Level = level;

@@ -291,6 +291,26 @@ namespace MaterialConverter.Tests.Preview
         }
 
         [Test]
+        public void GivenACachingSourceOverItsBudget_ThenTheLeastRecentlyUsedImageIsDecodedAgain()
+        {
+            var inner = new MemoryTextureSource()
+                .Add("a.png", MemoryTextureSource.Solid(16, 16, 1, 2, 3))
+                .Add("b.png", MemoryTextureSource.Solid(16, 16, 1, 2, 3))
+                .Add("c.png", MemoryTextureSource.Solid(16, 16, 1, 2, 3));
+            // Room for two 16 x 16 images (16 KiB each at the cache's estimate).
+            var cache = new CachingTextureSource(inner, 2 * 16 * 16 * 64);
+            cache.Load("a.png", out _);
+            cache.Load("b.png", out _);
+            cache.Load("a.png", out _);
+            cache.Load("c.png", out _);
+            Assert.That(inner.Loads, Is.EqualTo(3));
+            cache.Load("a.png", out _);
+            Assert.That(inner.Loads, Is.EqualTo(3), "a was used last before c: still cached");
+            cache.Load("b.png", out _);
+            Assert.That(inner.Loads, Is.EqualTo(4), "b was the least recently used: decoded again");
+        }
+
+        [Test]
         public void GivenThePngEncoder_ThenTheFileStartsWithThePngSignatureAndEndsWithIend()
         {
             var png = SwatchPng.Encode(SwatchRenderer.Render(Plastic(), s_NoImages));
