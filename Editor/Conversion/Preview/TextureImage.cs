@@ -37,18 +37,14 @@ namespace MaterialConverter.Preview
         public static TextureImage FromRgba8(int width, int height, byte[] rgba)
         {
             Check(width, height, rgba.Length, 4);
-            var pixels = new float[width * height * 4];
-            for (var i = 0; i < pixels.Length; i++) pixels[i] = rgba[i] * (1f / 255f);
-            return Reduce(width, height, pixels, false, false);
+            return Build(width, height, new BytePixels(rgba), false);
         }
 
         /// <summary>A floating-point RGBA image; <paramref name="isLinear"/> for linear-light data such as Radiance HDR.</summary>
         public static TextureImage FromRgbaFloat(int width, int height, float[] rgba, bool isLinear)
         {
             Check(width, height, rgba.Length, 4);
-            var pixels = new float[rgba.Length];
-            for (var i = 0; i < pixels.Length; i++) pixels[i] = float.IsNaN(rgba[i]) || float.IsInfinity(rgba[i]) ? 0f : rgba[i];
-            return Reduce(width, height, pixels, isLinear, false);
+            return Build(width, height, new FloatPixels(rgba), isLinear);
         }
 
         /// <summary>
@@ -90,14 +86,22 @@ namespace MaterialConverter.Preview
                 throw new ArgumentException("The pixel buffer does not match " + width + " x " + height + " x " + channels + ".");
         }
 
-        private static TextureImage Reduce(int width, int height, float[] pixels, bool isLinear, bool isPlaceholder)
+        /// <summary>
+        /// The image as floats, box-filtered down by a whole factor while it is read when it is larger than MaxSize: a 4K map
+        /// never exists as 256 MB of floats, only as its 512-pixel reduction.
+        /// </summary>
+        private static TextureImage Build<T>(int width, int height, T source, bool isLinear) where T : struct, IPixels
         {
             var factor = 1;
             while (width / factor > MaxSize || height / factor > MaxSize) factor *= 2;
-            if (factor == 1) return new TextureImage(width, height, pixels, isLinear, isPlaceholder);
             var w = Math.Max(1, width / factor);
             var h = Math.Max(1, height / factor);
-            var reduced = new float[w * h * 4];
+            var pixels = new float[w * h * 4];
+            if (factor == 1)
+            {
+                for (var i = 0; i < pixels.Length; i++) pixels[i] = source[i];
+                return new TextureImage(w, h, pixels, isLinear, false);
+            }
             for (var y = 0; y < h; y++)
             for (var x = 0; x < w; x++)
             {
@@ -107,19 +111,47 @@ namespace MaterialConverter.Preview
                 for (var sx = x * factor; sx < Math.Min(width, (x + 1) * factor); sx++)
                 {
                     var i = (sy * width + sx) * 4;
-                    r += pixels[i];
-                    g += pixels[i + 1];
-                    b += pixels[i + 2];
-                    a += pixels[i + 3];
+                    r += source[i];
+                    g += source[i + 1];
+                    b += source[i + 2];
+                    a += source[i + 3];
                     count++;
                 }
                 var o = (y * w + x) * 4;
-                reduced[o] = r / count;
-                reduced[o + 1] = g / count;
-                reduced[o + 2] = b / count;
-                reduced[o + 3] = a / count;
+                pixels[o] = r / count;
+                pixels[o + 1] = g / count;
+                pixels[o + 2] = b / count;
+                pixels[o + 3] = a / count;
             }
-            return new TextureImage(w, h, reduced, isLinear, isPlaceholder);
+            return new TextureImage(w, h, pixels, isLinear, false);
+        }
+
+        /// <summary>Decoded pixel values by index, so one reduction loop serves 8-bit and float images without a copy of either.</summary>
+        private interface IPixels
+        {
+            float this[int index] { get; }
+        }
+
+        private readonly struct BytePixels : IPixels
+        {
+            private readonly byte[] m_Bytes;
+            public BytePixels(byte[] bytes) => m_Bytes = bytes;
+            public float this[int index] => m_Bytes[index] * (1f / 255f);
+        }
+
+        /// <summary>Float pixels with NaN and infinities read as 0, so no decoder's garbage reaches a swatch.</summary>
+        private readonly struct FloatPixels : IPixels
+        {
+            private readonly float[] m_Values;
+            public FloatPixels(float[] values) => m_Values = values;
+            public float this[int index]
+            {
+                get
+                {
+                    var v = m_Values[index];
+                    return float.IsNaN(v) || float.IsInfinity(v) ? 0f : v;
+                }
+            }
         }
     }
 }
