@@ -1,3 +1,5 @@
+using System.Runtime.CompilerServices;
+
 namespace MaterialConverter.Model
 {
     /// <summary>
@@ -7,6 +9,7 @@ namespace MaterialConverter.Model
     public static class ValueMath
     {
         /// <summary>v clamped to [0, 1]; NaN gives 0.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float Clamp01(float v) => v >= 0 ? (v <= 1 ? v : 1) : 0;
 
         /// <summary>v clamped to [0, 1]; NaN gives 0.</summary>

@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using MaterialConverter.Model;
 
 namespace MaterialConverter.Preview
 {
@@ -10,7 +11,7 @@ namespace MaterialConverter.Preview
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float SchlickWeight(float cosTheta)
         {
-            var m = SwatchScene.Clamp01(1 - cosTheta);
+            var m = ValueMath.Clamp01(1 - cosTheta);
             var m2 = m * m;
             return m2 * m2 * m;
         }

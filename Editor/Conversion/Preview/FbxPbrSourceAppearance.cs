@@ -84,7 +84,7 @@ namespace MaterialConverter.Preview
             var opacityMap = MapOf("opacity");
             var opacity = FbxSourceValues.Mean(v.ColorOr("opacity", s_White));
             if (opacityMap != null) s.Opacity = SurfaceInput.FromTexture(FbxSourceValues.Texture(opacityMap, ColorSpace.Linear, TextureChannel.Luminance), ValueOrigin.Default);
-            else if (opacity < 1) s.Opacity = FbxSourceValues.Constant(FbxSourceValues.Clamp01(opacity));
+            else if (opacity < 1) s.Opacity = FbxSourceValues.Constant(ValueMath.Clamp01(opacity));
             s.Normal = Normal(MapOf(N("normalCamera", "normal_camera")), 1, false);
             return s;
         }
@@ -193,7 +193,7 @@ namespace MaterialConverter.Preview
             var opacityMap = MapOf("geometry_opacity");
             var opacity = v.ScalarOr("geometry_opacity", 1);
             if (opacityMap != null) s.Opacity = SurfaceInput.FromTexture(FbxSourceValues.Texture(opacityMap, ColorSpace.Linear, TextureChannel.Luminance), ValueOrigin.Default);
-            else if (opacity < 1) s.Opacity = FbxSourceValues.Constant(FbxSourceValues.Clamp01(opacity));
+            else if (opacity < 1) s.Opacity = FbxSourceValues.Constant(ValueMath.Clamp01(opacity));
             var bump = MapOf("bump");
             if (bump != null) s.Bump = new BumpInput(FbxSourceValues.Texture(bump, ColorSpace.Linear), FbxSourceAppearance.BumpHeight * v.ScalarOr("bump_map_amt", 1), ValueOrigin.Default);
             return s;
@@ -255,7 +255,7 @@ namespace MaterialConverter.Preview
             if (emissionMap != null || FbxSourceValues.Max(emission) > 0) s.EmissionColor = FbxSourceValues.Multiplied(emission, emissionMap, ColorSpace.Srgb);
 
             var rgba = v.Prop("main|baseColor")?.Value.Numbers;
-            var alpha = rgba != null && rgba.Length >= 4 && !double.IsNaN(rgba[3]) ? FbxSourceValues.Clamp01((float)rgba[3]) : 1f;
+            var alpha = rgba != null && rgba.Length >= 4 && !double.IsNaN(rgba[3]) ? ValueMath.Clamp01((float)rgba[3]) : 1f;
             var alphaMap = v.Map("main|AlphaMap") ?? v.Map("main|alphaMap");
             if (alphaMap != null) s.Opacity = FbxSourceValues.Multiplied(new[] { alpha }, alphaMap, ColorSpace.Linear, TextureChannel.Luminance);
             else if (alpha < 1) s.Opacity = FbxSourceValues.Constant(alpha);
@@ -324,7 +324,7 @@ namespace MaterialConverter.Preview
             }
             var opacity = v.ScalarOr("opacity", 1);
             if (opacity < 1 || v.MapIfOn("TEX_opacity_map", "use_opacity_map") != null)
-                s.Opacity = Channel(new[] { FbxSourceValues.Clamp01(opacity) }, "opacity", ColorSpace.Linear, TextureChannel.Luminance);
+                s.Opacity = Channel(new[] { ValueMath.Clamp01(opacity) }, "opacity", ColorSpace.Linear, TextureChannel.Luminance);
             var threshold = v.Scalar("mask_threshold");
             if (threshold > 0) s.OpacityCutoff = threshold;
             return s;
@@ -338,7 +338,7 @@ namespace MaterialConverter.Preview
         {
             var texture = mapSwitch != null ? v.MapIfOn(map, mapSwitch) : v.Map(map);
             var value = v.ScalarOr(name, isGlossiness ? 1 - fallback : fallback);
-            var roughness = new[] { FbxSourceValues.Clamp01(isGlossiness ? 1 - value : value) };
+            var roughness = new[] { ValueMath.Clamp01(isGlossiness ? 1 - value : value) };
             if (texture == null) return FbxSourceValues.Constant(roughness);
             var input = FbxSourceValues.MapTimes(null, texture, ColorSpace.Linear);
             if (isGlossiness) input.Texture!.Invert = !input.Texture.Invert;

@@ -142,7 +142,7 @@ namespace MaterialConverter.Preview
             }
             var opacity = Stated(v, "Opacity")
                 ?? 1 - FbxSourceValues.Mean(v.ColorOr("TransparentColor", FbxSourceValues.Grey(0))) * v.ScalarOr("TransparencyFactor", 0);
-            opacity = FbxSourceValues.Clamp01(opacity);
+            opacity = ValueMath.Clamp01(opacity);
             return opacity < 1 ? FbxSourceValues.Constant(opacity) : null;
         }
 
@@ -163,7 +163,7 @@ namespace MaterialConverter.Preview
             var specular = new[] { Math.Max(0, 4 * v.ScalarOr("SpecularFactor", 0.25f)) };
             s.SpecularWeight = specularMap != null ? FbxSourceValues.MapTimes(new[] { 2f }, specularMap, ColorSpace.Linear) : FbxSourceValues.Constant(specular);
             var shininess = Math.Max(0, v.Scalar("Shininess") ?? v.Scalar("ShininessExponent") ?? k_DefaultShininess);
-            s.SpecularRoughness = FbxSourceValues.Replaced(new[] { FbxSourceValues.Clamp01(1 - (float)Math.Sqrt(shininess) / 10) }, v.Map("ShininessExponent"), ColorSpace.Linear);
+            s.SpecularRoughness = FbxSourceValues.Replaced(new[] { ValueMath.Clamp01(1 - (float)Math.Sqrt(shininess) / 10) }, v.Map("ShininessExponent"), ColorSpace.Linear);
             s.Metalness = FbxSourceValues.Replaced(new[] { v.ScalarOr("ReflectionFactor", 0) },
                 v.Map("ReflectionFactor") ?? v.Map("ReflectionColor") ?? v.Map("3dsMax|maps|texmap_reflection"), ColorSpace.Linear);
 
@@ -171,7 +171,7 @@ namespace MaterialConverter.Preview
             var alpha = 1 - v.ScalarOr("TransparencyFactor", 0);
             if (alpha == 0 || alpha == 1) alpha = Stated(v, "Opacity") ?? 1 - v.ColorOr("TransparentColor", FbxSourceValues.Grey(0))[0];
             if (alphaMap != null) s.Opacity = SurfaceInput.FromTexture(FbxSourceValues.Texture(alphaMap, ColorSpace.Linear, TextureChannel.Luminance), ValueOrigin.Default);
-            else if (alpha < 1) s.Opacity = FbxSourceValues.Constant(FbxSourceValues.Clamp01(alpha));
+            else if (alpha < 1) s.Opacity = FbxSourceValues.Constant(ValueMath.Clamp01(alpha));
 
             var emissionMap = v.Map("EmissiveColor");
             var emission = v.ColorOr("EmissiveColor", FbxSourceValues.Grey(0));

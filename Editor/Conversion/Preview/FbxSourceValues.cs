@@ -104,8 +104,6 @@ namespace MaterialConverter.Preview
         public static SurfaceInput Multiplied(float[] value, SourceTexture? map, ColorSpace colorSpace, TextureChannel? channel = null)
             => map != null ? SurfaceInput.Product(value, Texture(map, colorSpace, channel), ValueOrigin.Default) : Constant(value);
 
-        public static float Clamp01(float v) => v < 0 ? 0 : v > 1 ? 1 : v;
-
         public static float Max(float[] c) => Math.Max(c[0], Math.Max(c[1], c[2]));
 
         public static float Mean(float[] c) => (c[0] + c[1] + c[2]) / 3f;

@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using MaterialConverter.Model;
 
 namespace MaterialConverter.Preview
 {
@@ -19,8 +20,8 @@ namespace MaterialConverter.Preview
         /// <summary>(A, B) at <paramref name="roughness"/> (perceptual, alpha = roughness squared) seen at <paramref name="nv"/>.</summary>
         public static Vector2 Lookup(float roughness, float nv)
         {
-            var x = SwatchScene.Clamp01(nv) * (k_Size - 1);
-            var y = SwatchScene.Clamp01(roughness) * (k_Size - 1);
+            var x = ValueMath.Clamp01(nv) * (k_Size - 1);
+            var y = ValueMath.Clamp01(roughness) * (k_Size - 1);
             int x0 = Math.Min((int)x, k_Size - 2), y0 = Math.Min((int)y, k_Size - 2);
             float fx = x - x0, fy = y - y0;
             var top = Vector2.Lerp(s_Table[y0 * k_Size + x0], s_Table[y0 * k_Size + x0 + 1], fx);

@@ -70,14 +70,14 @@ namespace MaterialConverter.Preview
             var view = p.View;
             var nv = Math.Max(Vector3.Dot(n, view), 1e-4f);
 
-            var metal = SwatchScene.Clamp01(m_Metal.Scalar(u, v));
-            var rough = SwatchScene.Clamp01(m_Rough.Scalar(u, v));
+            var metal = ValueMath.Clamp01(m_Metal.Scalar(u, v));
+            var rough = ValueMath.Clamp01(m_Rough.Scalar(u, v));
             var alpha = Math.Max(rough * rough, 1e-4f);
             var specWeight = Math.Max(0, m_SpecWeight.Scalar(u, v));
             var specTint = m_SpecColor.Color(u, v);
             var ior = m_Ior.Scalar(u, v);
             var baseColor = Vector3.Max(m_Base.Color(u, v) * m_BaseWeight.Scalar(u, v), Vector3.Zero);
-            var transWeight = m_HasTransmission ? SwatchScene.Clamp01(m_TransWeight.Scalar(u, v)) : 0;
+            var transWeight = m_HasTransmission ? ValueMath.Clamp01(m_TransWeight.Scalar(u, v)) : 0;
 
             // Dielectric reflectance: Fresnel from the IOR, scaled (and tinted) by the specular inputs; metals reflect their base colour.
             var f0Dielectric = Brdf.F0FromIor(ior) * specWeight * specTint;
@@ -95,13 +95,13 @@ namespace MaterialConverter.Preview
             float coatAlpha = 0, coatRough = 0;
             if (m_HasCoat)
             {
-                coat = Vector3.Max(m_CoatColor.Color(u, v) * SwatchScene.Clamp01(m_CoatWeight.Scalar(u, v)), Vector3.Zero);
+                coat = Vector3.Max(m_CoatColor.Color(u, v) * ValueMath.Clamp01(m_CoatWeight.Scalar(u, v)), Vector3.Zero);
                 coatF0 = Brdf.F0FromIor(m_CoatIor.Scalar(u, v));
-                coatRough = SwatchScene.Clamp01(m_CoatRough.Scalar(u, v));
+                coatRough = ValueMath.Clamp01(m_CoatRough.Scalar(u, v));
                 coatAlpha = Math.Max(coatRough * coatRough, 1e-4f);
             }
-            var sheen = m_HasSheen ? m_SheenColor.Color(u, v) * SwatchScene.Clamp01(m_SheenWeight.Scalar(u, v)) : Vector3.Zero;
-            var sheenRough = m_HasSheen ? SwatchScene.Clamp01(m_SheenRough.Scalar(u, v)) : 0;
+            var sheen = m_HasSheen ? m_SheenColor.Color(u, v) * ValueMath.Clamp01(m_SheenWeight.Scalar(u, v)) : Vector3.Zero;
+            var sheenRough = m_HasSheen ? ValueMath.Clamp01(m_SheenRough.Scalar(u, v)) : 0;
 
             var layer = Vector3.Zero;
             var top = Vector3.Zero;
@@ -155,7 +155,7 @@ namespace MaterialConverter.Preview
 
             if (m_HasOpacity)
             {
-                var opacity = SwatchScene.Clamp01(m_Opacity.Scalar(u, v));
+                var opacity = ValueMath.Clamp01(m_Opacity.Scalar(u, v));
                 if (m_Cutoff.HasValue) opacity = opacity >= m_Cutoff.Value ? 1 : 0;
                 if (opacity < 1) color = Vector3.Lerp(p.Behind, color, opacity);
             }

@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using MaterialConverter.Model;
 
 namespace MaterialConverter.Preview
 {
@@ -71,7 +72,7 @@ namespace MaterialConverter.Preview
                 highlight += SwatchScene.Environment(Vector3.Reflect(-view, n)) * reflectance;
             }
 
-            var dissolve = m_HasDissolve ? SwatchScene.Clamp01(m_D.Scalar(u, v)) : 1f;
+            var dissolve = m_HasDissolve ? ValueMath.Clamp01(m_D.Scalar(u, v)) : 1f;
             if (Refracts)
             {
                 var through = SwatchScene.ThroughSolid(p.Position, p.GeometricNormal, p.Ray, Math.Max(1, m_Ni.Scalar(u, v)));

@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using MaterialConverter.Model;
 
 namespace MaterialConverter.Preview
 {
@@ -84,7 +85,7 @@ namespace MaterialConverter.Preview
         public static Vector3 Irradiance(Vector3 n) => Vector3.Lerp(s_GroundIrradiance, s_SkyIrradiance, 0.5f + 0.5f * n.Y);
 
         /// <summary>The environment as a rough mirror sees it: sharp at roughness 0, the irradiance at roughness 1.</summary>
-        public static Vector3 Reflection(Vector3 r, float roughness) => Vector3.Lerp(Environment(r), Irradiance(r), Clamp01(roughness));
+        public static Vector3 Reflection(Vector3 r, float roughness) => Vector3.Lerp(Environment(r), Irradiance(r), ValueMath.Clamp01(roughness));
 
         /// <summary>What a ray leaving <paramref name="origin"/> sees behind the sphere: the checker backdrop, else the environment.</summary>
         public static Vector3 Background(Vector3 origin, Vector3 direction)
@@ -120,8 +121,5 @@ namespace MaterialConverter.Preview
             if (k < 0) return Vector3.Zero;
             return Vector3.Normalize(eta * d + (eta * cosi - MathF.Sqrt(k)) * n);
         }
-
-        [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        public static float Clamp01(float v) => v < 0 ? 0 : v > 1 ? 1 : v;
     }
 }

@@ -47,15 +47,15 @@ namespace MaterialConverter.Preview
             var mask = p.Texture("_MaskMap");
             if (mask == null || !p.Feature("_MASKMAP", true))
             {
-                s.Metalness = SurfaceInput.Scalar(UnitySourceProperties.Clamp01(p.Float("_Metallic", 0)), p.Origin("_Metallic"));
-                s.SpecularRoughness = SurfaceInput.Scalar(UnitySourceProperties.Clamp01(1 - p.Float("_Smoothness", 0.5f)), p.Origin("1 - _Smoothness"));
+                s.Metalness = SurfaceInput.Scalar(ValueMath.Clamp01(p.Float("_Metallic", 0)), p.Origin("_Metallic"));
+                s.SpecularRoughness = SurfaceInput.Scalar(ValueMath.Clamp01(1 - p.Float("_Smoothness", 0.5f)), p.Origin("1 - _Smoothness"));
                 return;
             }
-            var metalMin = UnitySourceProperties.Clamp01(p.Float("_MetallicRemapMin", 0));
-            var metalMax = UnitySourceProperties.Clamp01(p.Float("_MetallicRemapMax", 1));
+            var metalMin = ValueMath.Clamp01(p.Float("_MetallicRemapMin", 0));
+            var metalMax = ValueMath.Clamp01(p.Float("_MetallicRemapMax", 1));
             s.Metalness = p.Affine(mask, ColorSpace.Linear, TextureChannel.Red, metalMin, metalMax, "lerp(_MetallicRemapMin, _MetallicRemapMax, _MaskMap.r)");
-            var smoothMin = UnitySourceProperties.Clamp01(p.Float("_SmoothnessRemapMin", 0));
-            var smoothMax = UnitySourceProperties.Clamp01(p.Float("_SmoothnessRemapMax", 1));
+            var smoothMin = ValueMath.Clamp01(p.Float("_SmoothnessRemapMin", 0));
+            var smoothMax = ValueMath.Clamp01(p.Float("_SmoothnessRemapMax", 1));
             s.SpecularRoughness = p.Affine(mask, ColorSpace.Linear, TextureChannel.Alpha, 1 - smoothMin, 1 - smoothMax, "1 - lerp(_SmoothnessRemapMin, _SmoothnessRemapMax, _MaskMap.a)");
         }
 
@@ -100,11 +100,11 @@ namespace MaterialConverter.Preview
         {
             var transparent = p.Feature("_SURFACE_TYPE_TRANSPARENT", p.Float("_SurfaceType", 0) == 1);
             var cutout = p.Feature("_ALPHATEST_ON", p.Float("_AlphaCutoffEnable", 0) == 1);
-            var cutoff = cutout ? UnitySourceProperties.Clamp01(p.Float("_AlphaCutoff", 0.5f)) : (float?)null;
+            var cutoff = cutout ? ValueMath.Clamp01(p.Float("_AlphaCutoff", 0.5f)) : (float?)null;
             var thin = p.Keyword("_REFRACTION_THIN");
             if (transparent && (thin || p.Keyword("_REFRACTION_PLANE") || p.Keyword("_REFRACTION_SPHERE")) && cutoff == null)
             {
-                s.TransmissionWeight = baseMap == null ? SurfaceInput.Scalar(UnitySourceProperties.Clamp01(1 - alpha), p.Origin("1 - alpha (HDRP refraction)"))
+                s.TransmissionWeight = baseMap == null ? SurfaceInput.Scalar(ValueMath.Clamp01(1 - alpha), p.Origin("1 - alpha (HDRP refraction)"))
                     : p.Affine(baseMap, ColorSpace.Linear, TextureChannel.Alpha, 1, 1 - alpha, "1 - alpha (HDRP refraction)");
                 var tint = p.Color("_TransmittanceColor", new[] { 1f, 1f, 1f, 1f });
                 s.TransmissionColor = SurfaceInput.Color(tint[0], tint[1], tint[2], p.Origin("_TransmittanceColor"));
@@ -122,7 +122,7 @@ namespace MaterialConverter.Preview
         /// <summary>_MATERIAL_FEATURE_CLEAR_COAT: coat _CoatMask x _CoatMaskMap.r over HDRP's fixed, near-mirror F0 0.04 coat.</summary>
         private static void Coat(UnitySourceProperties p, SurfaceDescription s)
         {
-            var mask = UnitySourceProperties.Clamp01(p.Float("_CoatMask", 0));
+            var mask = ValueMath.Clamp01(p.Float("_CoatMask", 0));
             var map = p.Texture("_CoatMaskMap");
             s.CoatWeight = map == null ? SurfaceInput.Scalar(mask, p.Origin("_CoatMask"))
                 : SurfaceInput.Product(new[] { mask }, p.Map(map, ColorSpace.Linear, TextureChannel.Red), p.Origin("_CoatMask x _CoatMaskMap.r"));

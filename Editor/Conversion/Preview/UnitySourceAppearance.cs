@@ -98,7 +98,7 @@ namespace MaterialConverter.Preview
                 blended = p.Feature("_SURFACE_TYPE_TRANSPARENT", p.Float(hdrp ? "_SurfaceType" : "_Surface", 0) == 1);
                 cutout = p.Feature("_ALPHATEST_ON", p.Float(hdrp ? "_AlphaCutoffEnable" : "_AlphaClip", 0) == 1);
             }
-            var cutoff = cutout ? UnitySourceProperties.Clamp01(p.Float(hdrp ? "_AlphaCutoff" : "_Cutoff", 0.5f)) : (float?)null;
+            var cutoff = cutout ? ValueMath.Clamp01(p.Float(hdrp ? "_AlphaCutoff" : "_Cutoff", 0.5f)) : (float?)null;
             p.Alpha(s, color[3], map, blended, false, cutoff);
             return SourceAppearance.FromPbr(s, Unlit);
         }

@@ -141,7 +141,7 @@ namespace MaterialConverter.Preview
         public void Alpha(SurfaceDescription s, float alpha, SourceTexture? map, bool blended, bool keepsSpecular, float? cutoff)
         {
             if (!blended && cutoff == null) return;
-            alpha = Clamp01(alpha);
+            alpha = ValueMath.Clamp01(alpha);
             if (blended && keepsSpecular && cutoff == null)
             {
                 s.TransmissionWeight = map == null
@@ -163,8 +163,6 @@ namespace MaterialConverter.Preview
             var texture = Map(map, ColorSpace.Srgb, TextureChannel.Default);
             return white ? SurfaceInput.FromTexture(texture, Origin(map.Slot)) : SurfaceInput.Product(new[] { color[0], color[1], color[2] }, texture, Origin(name + " x " + map.Slot));
         }
-
-        public static float Clamp01(float v) => float.IsNaN(v) ? 0 : v < 0 ? 0 : v > 1 ? 1 : v;
 
         private static string F(float v) => v.ToString("0.###", System.Globalization.CultureInfo.InvariantCulture);
 

@@ -33,7 +33,7 @@ namespace MaterialConverter.Preview
                     : SurfaceInput.Product(new[] { f0[0], f0[1], f0[2] }, texture, p.Origin(name + " x " + f0Map.Slot + ".rgb"));
                 return;
             }
-            var c = new[] { UnitySourceProperties.Clamp01(f0[0]), UnitySourceProperties.Clamp01(f0[1]), UnitySourceProperties.Clamp01(f0[2]) };
+            var c = new[] { ValueMath.Clamp01(f0[0]), ValueMath.Clamp01(f0[1]), ValueMath.Clamp01(f0[2]) };
             var peak = Math.Min(Math.Max(c[0], Math.Max(c[1], c[2])), 0.999f);
             if (peak <= 0)
             {

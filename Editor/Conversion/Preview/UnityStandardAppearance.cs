@@ -58,7 +58,7 @@ namespace MaterialConverter.Preview
                 s.Metalness = SurfaceInput.FromTexture(p.Map(map!, ColorSpace.Linear, TextureChannel.Red), p.Origin("_MetallicGlossMap.r"));
             else
             {
-                var metallic = UnitySourceProperties.Clamp01(p.Float("_Metallic", 0));
+                var metallic = ValueMath.Clamp01(p.Float("_Metallic", 0));
                 s.Metalness = SurfaceInput.Scalar(urp ? metallic : UnitySourceProperties.GammaToLinear(metallic), p.Origin(urp ? "_Metallic" : "_Metallic ([Gamma], linearised)"));
             }
             s.SpecularRoughness = Roughness(p, urp, mapOn ? map : null, albedoMap, smoothnessInAlbedo);
@@ -86,10 +86,10 @@ namespace MaterialConverter.Preview
             if (!smoothnessInAlbedo && glossMap == null)
             {
                 var name = urp ? "_Smoothness" : "_Glossiness";
-                return SurfaceInput.Scalar(UnitySourceProperties.Clamp01(1 - p.Float(name, 0.5f)), p.Origin("1 - " + name));
+                return SurfaceInput.Scalar(ValueMath.Clamp01(1 - p.Float(name, 0.5f)), p.Origin("1 - " + name));
             }
             var scaleName = urp ? "_Smoothness" : "_GlossMapScale";
-            var scale = UnitySourceProperties.Clamp01(p.Float(scaleName, urp ? 0.5f : 1f));
+            var scale = ValueMath.Clamp01(p.Float(scaleName, urp ? 0.5f : 1f));
             var source = smoothnessInAlbedo ? albedoMap : glossMap;
             // An unbound albedo is Unity's default white texture: alpha 1.
             if (source == null) return SurfaceInput.Scalar(1 - scale, p.Origin("1 - " + scaleName));
@@ -121,7 +121,7 @@ namespace MaterialConverter.Preview
                 keepsSpecular = p.Feature("_ALPHAPREMULTIPLY_ON", mode == 3);
                 blended = p.Feature("_ALPHABLEND_ON", mode == 2) || keepsSpecular;
             }
-            p.Alpha(s, alpha, alphaMap, blended, keepsSpecular, cutout ? UnitySourceProperties.Clamp01(p.Float("_Cutoff", 0.5f)) : (float?)null);
+            p.Alpha(s, alpha, alphaMap, blended, keepsSpecular, cutout ? ValueMath.Clamp01(p.Float("_Cutoff", 0.5f)) : (float?)null);
         }
 
         /// <summary>URP Complex Lit clear coat (_CLEARCOAT / _CLEARCOATMAP): _ClearCoatMask x map.r, smoothness _ClearCoatSmoothness x map.g, a fixed F0 0.04 layer.</summary>
@@ -130,8 +130,8 @@ namespace MaterialConverter.Preview
             var map = p.Texture("_ClearCoatMap");
             var mapOn = map != null && p.Feature("_CLEARCOATMAP", true);
             if (!mapOn && !p.Feature("_CLEARCOAT", p.Float("_ClearCoat", 0) == 1)) return;
-            var mask = UnitySourceProperties.Clamp01(p.Float("_ClearCoatMask", 0));
-            var smoothness = UnitySourceProperties.Clamp01(p.Float("_ClearCoatSmoothness", 0));
+            var mask = ValueMath.Clamp01(p.Float("_ClearCoatMask", 0));
+            var smoothness = ValueMath.Clamp01(p.Float("_ClearCoatSmoothness", 0));
             s.CoatWeight = mapOn ? SurfaceInput.Product(new[] { mask }, p.Map(map!, ColorSpace.Linear, TextureChannel.Red), p.Origin("_ClearCoatMask x _ClearCoatMap.r"))
                 : SurfaceInput.Scalar(mask, p.Origin("_ClearCoatMask"));
             s.CoatRoughness = mapOn ? p.Affine(map!, ColorSpace.Linear, TextureChannel.Green, 1, 1 - smoothness, "1 - _ClearCoatMap.g x _ClearCoatSmoothness")
