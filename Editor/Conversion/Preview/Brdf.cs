@@ -16,14 +16,6 @@ namespace MaterialConverter.Preview
             return m2 * m2 * m;
         }
 
-        /// <summary>Normal-incidence reflectance of a dielectric of index <paramref name="ior"/> in air.</summary>
-        public static float F0FromIor(float ior)
-        {
-            if (!(ior > 1)) return 0;
-            var r = (ior - 1) / (ior + 1);
-            return r * r;
-        }
-
         /// <summary>Qualitative Oren-Nayar (Oren and Nayar 1994) relative to Lambert, in the vector form without angles.</summary>
         public static float OrenNayar(Vector3 n, Vector3 l, Vector3 v, float nl, float nv, float sigma)
         {

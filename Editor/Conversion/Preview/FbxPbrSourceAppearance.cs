@@ -214,8 +214,7 @@ namespace MaterialConverter.Preview
                 var f0 = Math.Min(0.99f, Math.Max(0, FbxSourceValues.Max(specular)));
                 var tint = f0 > 0 ? FbxSourceValues.Scaled(specular, 1 / f0) : s_White;
                 s.SpecularColor = FbxSourceValues.Replaced(tint, v.Map("specular_map") ?? v.Map("Specular_Map"), ColorSpace.Srgb);
-                var root = (float)Math.Sqrt(f0);
-                s.SpecularIor = FbxSourceValues.Constant(f0 > 0 ? (1 + root) / (1 - root) : 1);
+                s.SpecularIor = FbxSourceValues.Constant(Fresnel.IorFromF0(f0));
                 s.Metalness = FbxSourceValues.Constant(0);
                 s.SpecularRoughness = Glossy(v, "glossiness", v.Map("glossiness_map") != null ? "glossiness_map" : "Glossiness_Map", null, true, 0.5f);
             }

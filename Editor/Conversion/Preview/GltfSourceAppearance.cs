@@ -101,7 +101,7 @@ namespace MaterialConverter.Preview
             s.Metalness = SurfaceInput.Scalar(0, ValueOrigin.Default);
             var specular = Vector(m, k_SpecGloss + "specularFactor", new[] { 1f, 1f, 1f }, 0, 1);
             var peak = Peak(specular);
-            s.SpecularIor = SurfaceInput.Scalar(IorFromF0(Math.Min(peak, k_MaxF0)), ValueOrigin.Default);
+            s.SpecularIor = SurfaceInput.Scalar(Fresnel.IorFromF0(Math.Min(peak, k_MaxF0)), ValueOrigin.Default);
             var tint = peak > 0 ? new[] { specular[0] / peak, specular[1] / peak, specular[2] / peak } : new[] { 1f, 1f, 1f };
             s.SpecularColor = Color(tint, Texture(m, k_SpecGloss + "specularGlossinessTexture", ColorSpace.Srgb));
             var glossMap = Texture(m, k_SpecGloss + "specularGlossinessTexture", ColorSpace.Linear, TextureChannel.Alpha);
@@ -187,7 +187,7 @@ namespace MaterialConverter.Preview
             {
                 var peak = Peak(color);
                 var r = (ior - 1) / (ior + 1);
-                s.SpecularIor = SurfaceInput.Scalar(IorFromF0(Math.Min(r * r * peak, k_MaxF0)), ValueOrigin.Default);
+                s.SpecularIor = SurfaceInput.Scalar(Fresnel.IorFromF0(Math.Min(r * r * peak, k_MaxF0)), ValueOrigin.Default);
                 tint = peak > 0 ? new[] { color[0] / peak, color[1] / peak, color[2] / peak } : new[] { 1f, 1f, 1f };
             }
             if (colorMap != null || tint[0] != 1 || tint[1] != 1 || tint[2] != 1) s.SpecularColor = Color(tint, colorMap);
@@ -241,13 +241,6 @@ namespace MaterialConverter.Preview
             if (mode != "MASK" && mode != "BLEND") return;
             s.Opacity = Scalar(factor, Texture(m, mapSlot, ColorSpace.Linear, TextureChannel.Alpha));
             if (mode == "MASK") s.OpacityCutoff = Number(m, "alphaCutoff", 0.5f, 0, float.MaxValue);
-        }
-
-        /// <summary>The IOR whose normal-incidence reflectance in air is <paramref name="f0"/>: the inverse of F0 = ((n - 1) / (n + 1))^2.</summary>
-        private static float IorFromF0(float f0)
-        {
-            var r = (float)Math.Sqrt(Math.Max(f0, 0));
-            return (1 + r) / (1 - r);
         }
     }
 }

@@ -80,7 +80,7 @@ namespace MaterialConverter.Preview
             var transWeight = m_HasTransmission ? ValueMath.Clamp01(m_TransWeight.Scalar(u, v)) : 0;
 
             // Dielectric reflectance: Fresnel from the IOR, scaled (and tinted) by the specular inputs; metals reflect their base colour.
-            var f0Dielectric = Brdf.F0FromIor(ior) * specWeight * specTint;
+            var f0Dielectric = Fresnel.F0FromIor(ior) * specWeight * specTint;
             var f90Dielectric = specWeight * specTint;
             var f0 = Vector3.Lerp(f0Dielectric, baseColor, metal);
             var f90 = Vector3.Lerp(f90Dielectric, Vector3.One, metal);
@@ -96,7 +96,7 @@ namespace MaterialConverter.Preview
             if (m_HasCoat)
             {
                 coat = Vector3.Max(m_CoatColor.Color(u, v) * ValueMath.Clamp01(m_CoatWeight.Scalar(u, v)), Vector3.Zero);
-                coatF0 = Brdf.F0FromIor(m_CoatIor.Scalar(u, v));
+                coatF0 = Fresnel.F0FromIor(m_CoatIor.Scalar(u, v));
                 coatRough = ValueMath.Clamp01(m_CoatRough.Scalar(u, v));
                 coatAlpha = Math.Max(coatRough * coatRough, 1e-4f);
             }

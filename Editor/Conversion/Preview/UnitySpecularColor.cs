@@ -40,8 +40,7 @@ namespace MaterialConverter.Preview
                 s.SpecularWeight = SurfaceInput.Scalar(0, p.Origin(name + " black"));
                 return;
             }
-            var root = (float)Math.Sqrt(peak);
-            s.SpecularIor = SurfaceInput.Scalar((1 + root) / (1 - root), p.Origin(name + " peak as F0"));
+            s.SpecularIor = SurfaceInput.Scalar(Fresnel.IorFromF0(peak), p.Origin(name + " peak as F0"));
             s.SpecularColor = SurfaceInput.Color(Math.Min(1, c[0] / peak), Math.Min(1, c[1] / peak), Math.Min(1, c[2] / peak), p.Origin(name + " / its peak"));
             var mean = (c[0] + c[1] + c[2]) / 3;
             var scale = (conserving ? 1 - peak : 1) / (1 - mean);

@@ -227,10 +227,8 @@ namespace MaterialConverter.Interpretation.Gltf
                 return;
             }
             var ior = s.SpecularIor?.ScalarOr(k_DefaultIor) ?? k_DefaultIor;
-            var r = (ior - 1) / (ior + 1);
-            var f0 = Math.Min(r * r * peak, 1f);
-            var root = (float)Math.Sqrt(f0);
-            var raised = root >= 1 ? float.PositiveInfinity : (1 + root) / (1 - root);
+            var f0 = Math.Min(Fresnel.F0FromIor(ior) * peak, 1f);
+            var raised = Fresnel.IorFromF0(f0);
             var origin = new ValueOrigin("IOR whose F0 is " + F(f0) + " = F0(ior) x peak " + F(peak) + " of KHR_materials_specular.specularColorFactor", at);
             if (raised > k_MaxOctaneIor)
             {
