@@ -142,7 +142,7 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
                 html.Append("<dt>Exporter</dt><dd>").Append(HtmlText.Escape(m.Source.Exporter ?? file.Exporter)).Append("</dd>");
             html.Append("<dt>Output</dt><dd class=\"mono\">").Append(outputs.TryGetValue(m, out var output) ? HtmlText.Escape(output) : "not written").Append("</dd></dl>\n</div>\n");
 
-            var folder = FolderOf(m, file);
+            var folder = FolderOf(m.Source.Location.File ?? file.Path);
             SourceProperties(html, m, folder);
             Surface(html, m, folder);
             html.Append("<h3>Proposed Octane graph</h3>\n<div class=\"graph-wrap\">").Append(GraphDiagram.ToSvg(m.Build.Graph)).Append("</div>\n");
@@ -198,10 +198,9 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             return text.Replace(folder + "/", "").Replace(folder + "\\", "");
         }
 
-        /// <summary>The folder of the material's source file, which its locations are shown relative to.</summary>
-        private static string FolderOf(MaterialResult m, FileResult file)
+        /// <summary>The folder of a source file, which its locations are shown relative to ("" when the path names none).</summary>
+        private static string FolderOf(string path)
         {
-            var path = m.Source.Location.File ?? file.Path;
             var cut = Math.Max(path.LastIndexOf('/'), path.LastIndexOf('\\'));
             return cut > 0 ? path.Substring(0, cut) : "";
         }
@@ -244,8 +243,7 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             {
                 if (f.Diagnostics.Count == 0) continue;
                 html.Append("<h3 class=\"mono\">").Append(HtmlText.Escape(f.Path)).Append("</h3>\n");
-                var cut = Math.Max(f.Path.LastIndexOf('/'), f.Path.LastIndexOf('\\'));
-                DiagnosticsTable(html, f.Diagnostics, cut > 0 ? f.Path.Substring(0, cut) : "");
+                DiagnosticsTable(html, f.Diagnostics, FolderOf(f.Path));
             }
             html.Append("</section>\n");
         }
