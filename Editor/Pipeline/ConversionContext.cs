@@ -10,7 +10,7 @@ namespace MaterialConverter.Pipeline
     /// <summary>
     /// What every format's conversion shares within one run: the options, the file system, the one texture lookup every
     /// reader is given (so every format searches alike, with one cache), the readers a host plugs in, and the folders
-    /// embedded images are extracted to.
+    /// embedded images are extracted to. Thread-safe: the runner converts files on several threads at once.
     /// </summary>
     public sealed class ConversionContext
     {
@@ -26,7 +26,11 @@ namespace MaterialConverter.Pipeline
             var resolverOptions = new TextureResolverOptions();
             resolverOptions.SearchFolders.AddRange(options.TextureSearchFolders);
             m_Resolver = new TextureResolver(fileSystem, resolverOptions);
-            ResolveTexture = m_Resolver.Resolve;
+            // One resolver for the run, so its caches serve every file; its answers do not depend on the order of questions.
+            ResolveTexture = (written, referencing, model) =>
+            {
+                lock (m_Resolver) return m_Resolver.Resolve(written, referencing, model);
+            };
             FbxMaterialReader = new BuiltInFbxMaterialReader(fileSystem);
         }
 
@@ -44,10 +48,14 @@ namespace MaterialConverter.Pipeline
         public string? ImageFolderFor(string fullPath, string extension)
         {
             if (ImageFolder == null) return null;
-            if (!m_ImageFolders.TryGetValue(fullPath, out var name))
+            string? name;
+            lock (m_ImageFolders)
             {
-                name = m_ImageFolderNames.Claim(System.IO.Path.GetFileNameWithoutExtension(fullPath), extension);
-                m_ImageFolders[fullPath] = name;
+                if (!m_ImageFolders.TryGetValue(fullPath, out name))
+                {
+                    name = m_ImageFolderNames.Claim(System.IO.Path.GetFileNameWithoutExtension(fullPath), extension);
+                    m_ImageFolders[fullPath] = name;
+                }
             }
             return System.IO.Path.Combine(ImageFolder, name);
         }

@@ -12,13 +12,16 @@ namespace MaterialConverter.Pipeline
     /// <summary>
     /// Takes files and folders to converted materials, the same way for the CLI, Unity batch mode and the editor window:
     /// plans which source files to read (an OBJ brings its mtllib files; an MTL no planned OBJ references stands alone) and
-    /// hands each to its format's <see cref="ISourceFileConversion"/>. It knows no format itself.
+    /// hands each to its format's <see cref="ISourceFileConversion"/>. It knows no format itself. <see cref="ConvertAll"/>
+    /// converts a plan on several threads with the same results, in the same order, as one thread.
     /// </summary>
     public sealed class ConversionRunner
     {
         private readonly IFileSystem m_FileSystem;
         private readonly ConversionContext m_Context;
         private readonly List<ISourceFileConversion> m_Formats;
+        /// <summary>Each planned file's path relative to the input folder it was found in (<see cref="FileResult.DisplayPath"/>).</summary>
+        private readonly Dictionary<string, string> m_DisplayPaths = new Dictionary<string, string>(StringComparer.Ordinal);
 
         public ConversionRunner(ConversionOptions options, IFileSystem? fileSystem = null)
         {
@@ -91,7 +94,11 @@ namespace MaterialConverter.Pipeline
                     CollectFolder(full, found, 0);
                     found.Sort(StringComparer.Ordinal);
                     foreach (var file in found)
-                        if (seen.Add(file)) files.Add(file);
+                    {
+                        if (!seen.Add(file)) continue;
+                        files.Add(file);
+                        m_DisplayPaths[file] = RelativeTo(full, file);
+                    }
                 }
                 else if (m_FileSystem.FileExists(full))
                 {
@@ -120,11 +127,56 @@ namespace MaterialConverter.Pipeline
         public FileResult Convert(string path)
         {
             var format = FormatOf(path);
-            if (format != null) return format.Convert(path);
-            var result = new FileResult(path, System.IO.Path.GetExtension(path).TrimStart('.').ToLowerInvariant());
-            result.Diagnostics.Add(Severity.Error, ConversionCodes.UnsupportedInput, new SourceLocation(path),
-                "'" + path + "' is not a format this version reads (" + string.Join(" ", SupportedExtensions) + ").", "skipped it");
+            FileResult result;
+            if (format != null) result = format.Convert(path);
+            else
+            {
+                result = new FileResult(path, System.IO.Path.GetExtension(path).TrimStart('.').ToLowerInvariant());
+                result.Diagnostics.Add(Severity.Error, ConversionCodes.UnsupportedInput, new SourceLocation(path),
+                    "'" + path + "' is not a format this version reads (" + string.Join(" ", SupportedExtensions) + ").", "skipped it");
+            }
+            if (m_DisplayPaths.TryGetValue(path, out var display)) result.DisplayPath = display;
             return result;
+        }
+
+        /// <summary>
+        /// Converts <paramref name="plan"/> on up to <paramref name="jobs"/> threads and hands the files back in plan order,
+        /// each with <paramref name="perMaterial"/> (a preview) already run on every material, also in parallel. Files are
+        /// taken a few per thread at a time (<see cref="FilesPerJob"/>), so what is in flight stays bounded however long the
+        /// plan. Every stage works on its own file or material, and the run's shared caches (texture lookup, images) give
+        /// answers that do not depend on order, so output, report order and diagnostics are those of a one-thread run; with
+        /// one job nothing leaves the calling thread. Runs lazily, as the caller enumerates.
+        /// </summary>
+        public IEnumerable<FileResult> ConvertAll(IReadOnlyList<string> plan, int jobs, Action<FileResult, MaterialResult>? perMaterial = null)
+        {
+            jobs = Math.Max(1, jobs);
+            foreach (var file in plan)
+                if (FormatOf(file) is IExtractsImages extracts) m_Context.ImageFolderFor(m_FileSystem.GetFullPath(file), extracts.ImageFolderExtension);
+            var window = jobs == 1 ? 1 : jobs * FilesPerJob;
+            for (var start = 0; start < plan.Count; start += window)
+            {
+                var first = start;
+                var files = ParallelWork.Map(Math.Min(window, plan.Count - start), jobs, i => Convert(plan[first + i]));
+                if (perMaterial != null)
+                {
+                    var materials = new List<KeyValuePair<FileResult, MaterialResult>>();
+                    foreach (var file in files)
+                        foreach (var material in file.Materials) materials.Add(new KeyValuePair<FileResult, MaterialResult>(file, material));
+                    ParallelWork.ForEach(materials, jobs, pair => perMaterial(pair.Key, pair.Value));
+                }
+                foreach (var file in files) yield return file;
+            }
+        }
+
+        /// <summary>How many files each thread has in flight: enough to even out files of different sizes, few enough to bound memory.</summary>
+        public const int FilesPerJob = 4;
+
+        private static string RelativeTo(string folder, string file)
+        {
+            var relative = file.Length > folder.Length && file.StartsWith(folder, StringComparison.Ordinal)
+                ? file.Substring(folder.Length).TrimStart('/', '\\')
+                : System.IO.Path.GetFileName(file);
+            return relative.Replace('\\', '/');
         }
 
         private void CollectFolder(string folder, List<string> found, int depth)

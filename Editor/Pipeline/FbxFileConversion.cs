@@ -12,7 +12,7 @@ namespace MaterialConverter.Pipeline
     /// from disk) with the run's limits and texture lookup, embedded media extracted into a folder named like the FBX SDK's
     /// own ("model.fbm"), every material interpreted by its flavour.
     /// </summary>
-    public sealed class FbxFileConversion : ISourceFileConversion
+    public sealed class FbxFileConversion : ISourceFileConversion, IExtractsImages
     {
         private static readonly string[] s_Extensions = { ".fbx" };
         private readonly ConversionContext m_Context;
@@ -26,6 +26,9 @@ namespace MaterialConverter.Pipeline
 
         public IEnumerable<string> FilesItReads(string fullPath) => Array.Empty<string>();
 
+        /// <summary>Embedded images go to "model.fbm", the folder the FBX SDK itself would name.</summary>
+        public string ImageFolderExtension => ".fbm";
+
         public FileResult Convert(string path)
         {
             var clock = Stopwatch.StartNew();
@@ -38,7 +41,7 @@ namespace MaterialConverter.Pipeline
                 MaxDepth = limits.MaxNestingDepth,
                 // ASCII FBX is held in memory whole, so it never takes more than the reader's own 1 GiB bound.
                 MaxAsciiBytes = Math.Min(limits.MaxModelFileBytes, new FbxReaderOptions().MaxAsciiBytes),
-                EmbeddedFolder = m_Context.ImageFolderFor(full, ".fbm"),
+                EmbeddedFolder = m_Context.ImageFolderFor(full, ImageFolderExtension),
                 ResolveTexture = m_Context.ResolveTexture,
             };
             var read = m_Context.FbxMaterialReader.Read(full, options);

@@ -11,9 +11,15 @@ namespace MaterialConverter.Pipeline
         {
             Path = path;
             Format = format;
+            DisplayPath = System.IO.Path.GetFileName(path);
         }
 
         public string Path { get; }
+        /// <summary>
+        /// The path as a person tells this file from the others of the run: relative to the input folder it was found in
+        /// ("lib_003/model.obj"), the file's name when it was named itself; forward slashes. Set by the runner.
+        /// </summary>
+        public string DisplayPath { get; set; } = "";
         /// <summary>"mtl", "obj", ...</summary>
         public string Format { get; }
         /// <summary>The exporting tool the file names, when it does.</summary>

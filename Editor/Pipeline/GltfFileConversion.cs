@@ -11,7 +11,7 @@ namespace MaterialConverter.Pipeline
     /// One .gltf or .glb: read its materials (external images found through the run's texture lookup, embedded ones
     /// extracted into a folder named after the file when the run extracts images), interpret each, build and validate its graph.
     /// </summary>
-    public sealed class GltfFileConversion : ISourceFileConversion
+    public sealed class GltfFileConversion : ISourceFileConversion, IExtractsImages
     {
         private static readonly string[] s_Extensions = { ".gltf", ".glb" };
         private readonly ConversionContext m_Context;
@@ -25,6 +25,9 @@ namespace MaterialConverter.Pipeline
 
         public IEnumerable<string> FilesItReads(string fullPath) => Array.Empty<string>();
 
+        /// <summary>Embedded images go to a folder named after the file ("model" for model.glb).</summary>
+        public string ImageFolderExtension => "";
+
         public FileResult Convert(string path)
         {
             var clock = Stopwatch.StartNew();
@@ -36,7 +39,7 @@ namespace MaterialConverter.Pipeline
                 MaxJsonBytes = limits.MaxMaterialFileBytes,
                 MaxImageBytes = limits.MaxDecompressedBytes,
                 MaxDepth = limits.MaxNestingDepth,
-                ExtractImagesTo = m_Context.ImageFolderFor(full, ""),
+                ExtractImagesTo = m_Context.ImageFolderFor(full, ImageFolderExtension),
                 ResolveTexture = m_Context.ResolveTexture,
             };
             // The physical reader seeks to image bytes and never loads meshes; other file systems hand over the whole file.

@@ -41,6 +41,13 @@ namespace MaterialConverter.Pipeline
             return preview;
         }
 
+        /// <summary>Takes a preview drawn earlier for this very material (a preview cache's), as <see cref="AddPreview"/> would have drawn it.</summary>
+        public void AttachPreview(MaterialPreview preview)
+        {
+            Diagnostics.AddRange(preview.Diagnostics);
+            Preview = preview;
+        }
+
         /// <summary>The most severe diagnostic, or null when there is none.</summary>
         public Severity? WorstSeverity
         {

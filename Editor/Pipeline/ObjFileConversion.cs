@@ -53,14 +53,20 @@ namespace MaterialConverter.Pipeline
             return result;
         }
 
-        /// <summary>Scans once per run: planning and converting both need the OBJ's libraries.</summary>
+        /// <summary>Scans once per run: planning and converting both need the OBJ's libraries (and files convert on several threads).</summary>
         private ObjScanResult Scan(string path)
         {
-            if (m_Scans.TryGetValue(path, out var scan)) return scan;
+            lock (m_Scans)
+                if (m_Scans.TryGetValue(path, out var known)) return known;
             var limits = m_Context.Limits;
             var options = new ObjScanOptions { FileSystem = m_Context.FileSystem, MaxFileSize = limits.MaxModelFileBytes, MaxLineLength = limits.MaxLineLength };
-            scan = ObjMaterialScanner.ScanFile(path, options);
-            m_Scans[path] = scan;
+            var scan = ObjMaterialScanner.ScanFile(path, options);
+            lock (m_Scans)
+            {
+                // A file is converted by one thread, so a second scan of it can only come from planning: keep the first.
+                if (m_Scans.TryGetValue(path, out var known)) return known;
+                m_Scans[path] = scan;
+            }
             return scan;
         }
     }

@@ -23,6 +23,9 @@ namespace MaterialConverter.Preview
         /// <summary>How many pixels were compared.</summary>
         public int Pixels { get; }
 
+        /// <summary>A difference measured earlier, from its figures (a preview cache).</summary>
+        public static AppearanceDifference FromFigures(double mean, double p95, double max, int pixels) => new AppearanceDifference(mean, p95, max, pixels);
+
         /// <summary>Compares two swatches of the same size; the colours are taken as displayed (linear clamped to 0..1).</summary>
         public static AppearanceDifference Compare(Swatch a, Swatch b)
         {

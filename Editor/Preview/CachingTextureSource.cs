@@ -5,63 +5,107 @@ namespace MaterialConverter.Preview
 {
     /// <summary>
     /// Remembers images (and every failure) by path, so a texture shared by many materials, and by the source and converted
-    /// swatch of each, is decoded once. Images are kept within a memory budget, least recently used first out, so a project
-    /// of thousands of textures previews in bounded memory; an evicted image is decoded again when asked for again.
-    /// Not thread-safe: one per run, like the runner.
+    /// swatch of each, is decoded once, however many threads ask for it at the same time (the others wait for the one
+    /// decoding). Images are reduced to the texels a swatch needs as they come in, and kept within a memory budget counted
+    /// from what each image really holds (pixels, texel levels, slope maps), least recently used first out; an evicted
+    /// image is decoded again when asked for again. Thread-safe: one per run.
     /// </summary>
     public sealed class CachingTextureSource : ITextureSource
     {
-        /// <summary>The default budget: about forty 512 x 512 images with their mip levels and slope maps.</summary>
+        /// <summary>The default budget: some 300 images reduced for a 128-pixel swatch, with the levels they are sampled at.</summary>
         public const long DefaultBudgetBytes = 512L << 20;
 
         private readonly ITextureSource m_Inner;
         private readonly long m_Budget;
-        private readonly Dictionary<string, string> m_Failures = new Dictionary<string, string>(StringComparer.Ordinal);
-        private readonly Dictionary<string, LinkedListNode<KeyValuePair<string, TextureImage>>> m_Images =
-            new Dictionary<string, LinkedListNode<KeyValuePair<string, TextureImage>>>(StringComparer.Ordinal);
-        private readonly LinkedList<KeyValuePair<string, TextureImage>> m_Recent = new LinkedList<KeyValuePair<string, TextureImage>>();
-        private long m_Bytes;
+        private readonly int m_TexelsNeeded;
+        private readonly object m_Lock = new object();
+        private readonly Dictionary<string, Entry> m_Entries = new Dictionary<string, Entry>(StringComparer.Ordinal);
+        /// <summary>Decoded images, most recently used first; failures are not in it and never evicted.</summary>
+        private readonly LinkedList<Entry> m_Recent = new LinkedList<Entry>();
 
-        public CachingTextureSource(ITextureSource inner, long budgetBytes = DefaultBudgetBytes)
+        /// <param name="texelsNeeded">The texels each side of an image keeps (<see cref="SwatchOptions.TexelsNeeded"/>); 0 keeps what the source gives.</param>
+        public CachingTextureSource(ITextureSource inner, long budgetBytes = DefaultBudgetBytes, int texelsNeeded = 0)
         {
             m_Inner = inner;
             m_Budget = Math.Max(0, budgetBytes);
+            m_TexelsNeeded = texelsNeeded;
         }
 
         public TextureImage? Load(string path, out string? problem)
         {
-            problem = null;
-            if (m_Images.TryGetValue(path, out var node))
+            Entry entry;
+            lock (m_Lock)
             {
-                m_Recent.Remove(node);
-                m_Recent.AddFirst(node);
-                return node.Value.Value;
+                if (!m_Entries.TryGetValue(path, out entry!))
+                {
+                    entry = new Entry(path);
+                    m_Entries[path] = entry;
+                }
+                else if (entry.Node.List != null)
+                {
+                    m_Recent.Remove(entry.Node);
+                    m_Recent.AddFirst(entry.Node);
+                }
             }
-            if (m_Failures.TryGetValue(path, out var failure))
-            {
-                problem = failure;
-                return null;
-            }
-            var image = m_Inner.Load(path, out var why);
-            if (image == null)
-            {
-                problem = why ?? "it could not be read";
-                m_Failures[path] = problem;
-                return null;
-            }
-            m_Images[path] = m_Recent.AddFirst(new KeyValuePair<string, TextureImage>(path, image));
-            m_Bytes += EstimatedBytes(image);
-            while (m_Bytes > m_Budget && m_Recent.Count > 1)
-            {
-                var oldest = m_Recent.Last!;
-                m_Recent.RemoveLast();
-                m_Images.Remove(oldest.Value.Key);
-                m_Bytes -= EstimatedBytes(oldest.Value.Value);
-            }
+            var image = entry.Get(m_Inner, m_TexelsNeeded, out problem);
+            if (image != null) Keep(entry);
             return image;
         }
 
-        /// <summary>What a cached image may grow to: its pixels, the raw and linear levels, their mips and a slope map, 16 bytes a texel each.</summary>
-        private static long EstimatedBytes(TextureImage image) => (long)image.Width * image.Height * 16 * 4;
+        /// <summary>Puts a decoded image in front of the queue and evicts from the back while the cache is over budget.</summary>
+        private void Keep(Entry entry)
+        {
+            lock (m_Lock)
+            {
+                if (entry.Node.List == null)
+                {
+                    if (!m_Entries.TryGetValue(entry.Path, out var current) || current != entry) return;
+                    m_Recent.AddFirst(entry.Node);
+                }
+                long bytes = 0;
+                foreach (var kept in m_Recent) bytes += kept.Bytes;
+                while (bytes > m_Budget && m_Recent.Count > 1)
+                {
+                    var oldest = m_Recent.Last!.Value;
+                    bytes -= oldest.Bytes;
+                    m_Recent.RemoveLast();
+                    m_Entries.Remove(oldest.Path);
+                }
+            }
+        }
+
+        /// <summary>One path: decoded at most once, by the first caller; later callers wait for it and share the outcome.</summary>
+        private sealed class Entry
+        {
+            private bool m_Done;
+            private TextureImage? m_Image;
+            private string? m_Problem;
+
+            public Entry(string path)
+            {
+                Path = path;
+                Node = new LinkedListNode<Entry>(this);
+            }
+
+            public string Path { get; }
+            public LinkedListNode<Entry> Node { get; }
+            public long Bytes => m_Image?.Bytes ?? 0;
+
+            public TextureImage? Get(ITextureSource inner, int texelsNeeded, out string? problem)
+            {
+                lock (this)
+                {
+                    if (!m_Done)
+                    {
+                        var image = inner.Load(Path, out var why);
+                        m_Image = texelsNeeded > 0 ? image?.Reduced(texelsNeeded) : image;
+                        m_Problem = image == null ? why ?? "it could not be read" : null;
+                        m_Done = true;
+                    }
+                    problem = m_Problem;
+                    return m_Image;
+                }
+            }
+        }
     }
 }

@@ -31,6 +31,13 @@ namespace MaterialConverter.Preview
         /// <summary>What the preview reported: no source model (PRV002), images it could not decode (PRV001).</summary>
         public DiagnosticBag Diagnostics { get; }
 
+        /// <summary>Drops both swatches' pixels (<see cref="Swatch.DropPixels"/>), keeping them as PNG in <paramref name="store"/> when there is one.</summary>
+        public void DropPixels(ISwatchStore? store)
+        {
+            Source?.DropPixels(store);
+            Converted.DropPixels(store);
+        }
+
         /// <summary>True when the mean difference exceeds <see cref="Threshold"/>.</summary>
         public bool ReviewSuggested => Difference != null && Difference.Mean > Threshold;
     }

@@ -10,6 +10,13 @@ namespace MaterialConverter.Preview
         public int Width { get; set; } = DefaultSize;
         public int Height { get; set; } = DefaultSize;
 
+        /// <summary>
+        /// The texels each side of an image must keep for this swatch: one per pixel where the sphere shows the most of it
+        /// (<see cref="SwatchScene.PixelsPerUvUnit"/>), at a UV scale of 1. Images are reduced to that as they are decoded
+        /// (<see cref="TextureImage.ReductionFactor"/>); a map tiled more often samples a coarser level of it anyway.
+        /// </summary>
+        public int TexelsNeeded => (int)System.Math.Ceiling(SwatchScene.PixelsPerUvUnit(ClampedHeight));
+
         internal int ClampedWidth => Clamp(Width);
         internal int ClampedHeight => Clamp(Height);
 

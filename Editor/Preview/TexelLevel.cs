@@ -27,6 +27,15 @@ namespace MaterialConverter.Preview
         public int Height { get; }
         public Vector4[] Texels { get; }
 
+        /// <summary>What this level holds: its texels, its slope maps and the coarser levels built so far.</summary>
+        public long Bytes
+        {
+            get
+            {
+                lock (m_Slopes) return (long)Texels.Length * 16 * (1 + m_Slopes.Count) + (m_Next?.Bytes ?? 0);
+            }
+        }
+
         /// <summary>The next coarser level (half the size, at least 1 x 1), or null when this one is 1 x 1.</summary>
         public TexelLevel? Next
         {

@@ -10,10 +10,13 @@ using MaterialConverter.Preview;
 namespace MaterialConverter.Report
 {
     /// <summary>
-    /// The conversion report as one self-contained HTML page (<c>report.html</c>): inline CSS, swatches as data: PNG
-    /// URIs, graphs as inline SVG, no script and nothing fetched. A summary table of every material (status, flags,
+    /// The conversion report as HTML (<c>report.html</c>): inline CSS, graphs as inline SVG, no script and nothing fetched
+    /// from elsewhere. A summary table of every material (its source file relative to the input, status, flags,
     /// appearance difference, counts of approximated and lost inputs) links to one section per material with its source
     /// properties, SurfaceDescription, Octane graph, both swatches and diagnostics. The same data as report.json, for people.
+    /// Up to <see cref="MaterialsPerPage"/> materials it is one page; a larger run puts the sections on pages of that many
+    /// in a folder beside it (<see cref="Pages"/>), so the summary page stays small at 10,000 materials. Swatches a store
+    /// wrote as files (<see cref="Swatch.File"/>, relative to that folder) are linked and loaded lazily; others are inline data: PNGs.
     /// </summary>
     public static class HtmlReport
     {
@@ -48,23 +51,99 @@ code,.mono{font-family:'DejaVu Sans Mono',ui-monospace,monospace;font-size:12px}
 details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:uppercase;letter-spacing:.04em;margin:18px 0 6px;font-weight:600}
 ";
 
-        /// <summary>The page for <paramref name="files"/>; <paramref name="outputs"/> maps written materials to their .ocs path.</summary>
-        public static string Write(IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs, string title = "Octane Material Converter report")
+        public const string DefaultTitle = "Octane Material Converter report";
+        /// <summary>How many material sections one page holds; a run with more puts them on pages of their own.</summary>
+        public const int MaterialsPerPage = 100;
+
+        /// <summary>
+        /// The whole report as one page, every section on it; <paramref name="outputs"/> maps written materials to their .ocs
+        /// path. Swatches stored as files are linked below <paramref name="filesFolder"/> (relative to the page).
+        /// </summary>
+        public static string Write(IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs, string title = DefaultTitle, string filesFolder = "")
+        {
+            var materials = MaterialsOf(files);
+            return MainPage(files, materials, outputs, title, Prefix(filesFolder), i => "#m" + (i + 1), true);
+        }
+
+        /// <summary>The folder beside a report page that holds its swatch files and section pages: "report_files" for report.html.</summary>
+        public static string FilesFolder(string mainPage)
+        {
+            var name = mainPage.Replace('\\', '/');
+            var cut = name.LastIndexOf('/');
+            var stem = System.IO.Path.GetFileNameWithoutExtension(name.Substring(cut + 1));
+            return name.Substring(0, cut + 1) + stem + "_files";
+        }
+
+        /// <summary>
+        /// The report as pages, each built when enumerated (so one page is in memory at a time), keyed by their path: first
+        /// the main page at <paramref name="mainPage"/> ("report.html", or a path inside the output folder), then, when the
+        /// run has more than <see cref="MaterialsPerPage"/> materials, the section pages in <see cref="FilesFolder"/>
+        /// (<c>report_files/part-0001.html</c>, ...). Swatch files are expected in that folder too.
+        /// </summary>
+        public static IEnumerable<KeyValuePair<string, string>> Pages(IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs,
+            string mainPage, string title = DefaultTitle)
+        {
+            var materials = MaterialsOf(files);
+            var single = materials.Count <= MaterialsPerPage;
+            var folder = FilesFolder(System.IO.Path.GetFileName(mainPage.Replace('\\', '/')));
+            var prefix = folder + "/";
+            yield return new KeyValuePair<string, string>(mainPage, MainPage(files, materials, outputs, title, prefix,
+                i => single ? "#m" + (i + 1) : prefix + PartName(i / MaterialsPerPage) + "#m" + (i + 1), single));
+            if (single) yield break;
+            var parts = (materials.Count + MaterialsPerPage - 1) / MaterialsPerPage;
+            var back = "../" + System.IO.Path.GetFileName(mainPage.Replace('\\', '/'));
+            var where = FilesFolder(mainPage) + "/";
+            for (var part = 0; part < parts; part++)
+                yield return new KeyValuePair<string, string>(where + PartName(part), PartPage(materials, outputs, title, part, parts, back));
+        }
+
+        private static List<KeyValuePair<FileResult, MaterialResult>> MaterialsOf(IReadOnlyList<FileResult> files)
         {
             var materials = new List<KeyValuePair<FileResult, MaterialResult>>();
             foreach (var file in files)
             foreach (var material in file.Materials) materials.Add(new KeyValuePair<FileResult, MaterialResult>(file, material));
+            return materials;
+        }
 
-            var html = new StringBuilder(64 * 1024 + materials.Count * 40 * 1024);
-            html.Append("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>")
-                .Append(HtmlText.Escape(title)).Append("</title>\n<style>").Append(k_Style).Append("</style>\n</head>\n<body>\n");
+        private static string Prefix(string folder) => folder.Length == 0 || folder.EndsWith("/", StringComparison.Ordinal) ? folder : folder + "/";
+
+        private static string PartName(int part) => "part-" + (part + 1).ToString("0000", System.Globalization.CultureInfo.InvariantCulture) + ".html";
+
+        private static string MainPage(IReadOnlyList<FileResult> files, List<KeyValuePair<FileResult, MaterialResult>> materials,
+            IReadOnlyDictionary<MaterialResult, string> outputs, string title, string swatchPrefix, Func<int, string> link, bool sections)
+        {
+            var html = new StringBuilder(64 * 1024 + materials.Count * (sections ? 40 * 1024 : 700));
+            Head(html, title);
             Header(html, title, files, materials);
-            Summary(html, materials, outputs);
-            for (var i = 0; i < materials.Count; i++) Material(html, i, materials[i].Key, materials[i].Value, outputs);
+            Summary(html, materials, outputs, link);
+            if (sections)
+                for (var i = 0; i < materials.Count; i++) Material(html, i, materials[i].Key, materials[i].Value, outputs, swatchPrefix);
             FileDiagnostics(html, files);
             html.Append("</body>\n</html>\n");
             return html.ToString();
         }
+
+        /// <summary>One page of sections, beside the main page's swatch folder, with links back to the summary and to its neighbours.</summary>
+        private static string PartPage(List<KeyValuePair<FileResult, MaterialResult>> materials, IReadOnlyDictionary<MaterialResult, string> outputs,
+            string title, int part, int parts, string summary)
+        {
+            var first = part * MaterialsPerPage;
+            var last = Math.Min(materials.Count, first + MaterialsPerPage);
+            var html = new StringBuilder(64 * 1024 + (last - first) * 40 * 1024);
+            Head(html, title + " \u2014 materials " + (first + 1) + "\u2013" + last);
+            html.Append("<header>\n<h1>").Append(HtmlText.Escape(title)).Append("</h1>\n<p class=\"meta\">Materials ").Append(first + 1).Append("\u2013").Append(last)
+                .Append(" of ").Append(materials.Count).Append(" \u00B7 <a href=\"").Append(HtmlText.Escape(summary)).Append("#summary\">summary</a>");
+            if (part > 0) html.Append(" \u00B7 <a href=\"").Append(PartName(part - 1)).Append("\">previous</a>");
+            if (part + 1 < parts) html.Append(" \u00B7 <a href=\"").Append(PartName(part + 1)).Append("\">next</a>");
+            html.Append("</p>\n</header>\n");
+            for (var i = first; i < last; i++) Material(html, i, materials[i].Key, materials[i].Value, outputs, "");
+            html.Append("</body>\n</html>\n");
+            return html.ToString();
+        }
+
+        private static void Head(StringBuilder html, string title)
+            => html.Append("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>")
+                .Append(HtmlText.Escape(title)).Append("</title>\n<style>").Append(k_Style).Append("</style>\n</head>\n<body>\n");
 
         private static void Header(StringBuilder html, string title, IReadOnlyList<FileResult> files, List<KeyValuePair<FileResult, MaterialResult>> materials)
         {
@@ -85,7 +164,8 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
                 .Append("\u0394E00 is the CIEDE2000 colour difference between the two over the sphere (about 1 is just noticeable).</p>\n</header>\n");
         }
 
-        private static void Summary(StringBuilder html, List<KeyValuePair<FileResult, MaterialResult>> materials, IReadOnlyDictionary<MaterialResult, string> outputs)
+        private static void Summary(StringBuilder html, List<KeyValuePair<FileResult, MaterialResult>> materials, IReadOnlyDictionary<MaterialResult, string> outputs,
+            Func<int, string> link)
         {
             html.Append("<section id=\"summary\">\n<h2>Summary</h2>\n<table class=\"summary\">\n<thead><tr><th>Material</th><th>File</th><th>Status</th><th>Flags</th>")
                 .Append("<th>Look</th><th class=\"num\">\u0394E00 mean</th><th class=\"num\">\u0394E00 p95</th><th class=\"num\">Approximated</th><th class=\"num\">Lost</th></tr></thead>\n<tbody>\n");
@@ -94,8 +174,8 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
                 var file = materials[i].Key;
                 var m = materials[i].Value;
                 var preview = m.Preview;
-                html.Append("<tr data-material=\"").Append(HtmlText.Escape(m.Source.Name)).Append("\"><td><a href=\"#m").Append(i + 1).Append("\">")
-                    .Append(HtmlText.Escape(m.Source.Name)).Append("</a></td><td class=\"mono\">").Append(HtmlText.Escape(System.IO.Path.GetFileName(file.Path)))
+                html.Append("<tr data-material=\"").Append(HtmlText.Escape(m.Source.Name)).Append("\"><td><a href=\"").Append(link(i)).Append("\">")
+                    .Append(HtmlText.Escape(m.Source.Name)).Append("</a></td><td class=\"mono\">").Append(HtmlText.Escape(file.DisplayPath))
                     .Append("</td><td>").Append(Status(m)).Append("</td><td>").Append(Flags(m, outputs)).Append("</td><td>");
                 if (preview?.Source != null) Chip(html, preview.Source, "source");
                 if (preview != null) Chip(html, preview.Converted, "converted");
@@ -107,7 +187,7 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             html.Append("</tbody>\n</table>\n</section>\n");
         }
 
-        private static void Material(StringBuilder html, int index, FileResult file, MaterialResult m, IReadOnlyDictionary<MaterialResult, string> outputs)
+        private static void Material(StringBuilder html, int index, FileResult file, MaterialResult m, IReadOnlyDictionary<MaterialResult, string> outputs, string swatchPrefix)
         {
             var preview = m.Preview;
             html.Append("<section class=\"material\" id=\"m").Append(index + 1).Append("\" data-material=\"").Append(HtmlText.Escape(m.Source.Name)).Append("\">\n<h2>")
@@ -115,8 +195,8 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             if (preview != null)
             {
                 html.Append("<div class=\"preview\"><div class=\"swatches\">");
-                if (preview.Source != null) Figure(html, preview.Source, "source", "Source");
-                Figure(html, preview.Converted, "converted", "Octane");
+                if (preview.Source != null) Figure(html, preview.Source, "source", "Source", swatchPrefix);
+                Figure(html, preview.Converted, "converted", "Octane", swatchPrefix);
                 html.Append("</div>\n<div class=\"difference\">");
                 if (preview.Difference != null)
                     html.Append("\u0394E00 mean <b>").Append(HtmlText.Number(preview.Difference.Mean, "0.0")).Append("</b> \u00B7 p95 <b>")
@@ -249,10 +329,12 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             html.Append("</section>\n");
         }
 
-        private static void Figure(StringBuilder html, Swatch swatch, string cls, string label)
+        private static void Figure(StringBuilder html, Swatch swatch, string cls, string label, string swatchPrefix)
         {
-            html.Append("<figure class=\"swatch ").Append(cls).Append("\"><img src=\"data:image/png;base64,").Append(Convert.ToBase64String(SwatchPng.Encode(swatch)))
-                .Append("\" width=\"").Append(swatch.Width).Append("\" height=\"").Append(swatch.Height).Append("\" alt=\"").Append(label).Append(" swatch (approximate): ")
+            html.Append("<figure class=\"swatch ").Append(cls).Append("\"><img src=\"");
+            if (swatch.File != null) html.Append(HtmlText.Escape(swatchPrefix + swatch.File)).Append("\" loading=\"lazy");
+            else if (swatch.HasPixels) html.Append("data:image/png;base64,").Append(Convert.ToBase64String(SwatchPng.Encode(swatch)));
+            html.Append("\" width=\"").Append(swatch.Width).Append("\" height=\"").Append(swatch.Height).Append("\" alt=\"").Append(label).Append(" swatch (approximate): ")
                 .Append(HtmlText.Escape(swatch.Model)).Append("\"><figcaption><b>").Append(label).Append("</b> \u2014 ").Append(HtmlText.Escape(swatch.Model))
                 .Append(swatch.HasPlaceholder ? "; hatched corner: a placeholder tint stands in for an image" : "").Append("</figcaption></figure>");
         }
@@ -260,19 +342,10 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
         /// <summary>The sphere's mean displayed colour as a small dot, so the summary shows each material's look without repeating the images.</summary>
         private static void Chip(StringBuilder html, Swatch swatch, string side)
         {
-            double r = 0, g = 0, b = 0;
-            var n = 0;
-            for (var i = 0; i < swatch.Coverage.Length; i++)
-            {
-                if (!swatch.Coverage[i]) continue;
-                r += swatch.Rgba[i * 4];
-                g += swatch.Rgba[i * 4 + 1];
-                b += swatch.Rgba[i * 4 + 2];
-                n++;
-            }
-            if (n == 0) return;
+            var mean = swatch.MeanColor;
+            if (mean == null) return;
             html.Append("<span class=\"chip ").Append(side).Append("\" title=\"").Append(side).Append("\" style=\"background:rgb(")
-                .Append((int)(r / n)).Append(',').Append((int)(g / n)).Append(',').Append((int)(b / n)).Append(")\"></span>");
+                .Append(mean[0]).Append(',').Append(mean[1]).Append(',').Append(mean[2]).Append(")\"></span>");
         }
 
         private static string Status(MaterialResult m)

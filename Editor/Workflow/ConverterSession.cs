@@ -40,6 +40,8 @@ namespace MaterialConverter.Workflow
         public ConversionOptions Options { get; set; } = new ConversionOptions();
         public OutputSettings Output { get; private set; } = new OutputSettings();
         public ReassignOptions Reassign { get; private set; } = new ReassignOptions();
+        /// <summary>How many files a scan converts at once (<see cref="ParallelWork"/>): every core unless a host says otherwise.</summary>
+        public int Jobs { get; set; } = ParallelWork.DefaultJobs;
         /// <summary>Which reader the host reads FBX files with; saved with the state, applied by the host to its converter.</summary>
         public FbxReaderChoice ReadFbxWith { get; set; } = FbxReaderChoice.BuiltIn;
         public ItemFilter Filter { get; private set; } = new ItemFilter();
@@ -70,20 +72,25 @@ namespace MaterialConverter.Workflow
 
         public void ClearInputs() => m_Inputs.Clear();
 
-        /// <summary>Reads and converts every input again. Rows whose key survives keep their identity, checkbox and overrides.</summary>
+        /// <summary>
+        /// Reads and converts every input again, <see cref="Jobs"/> files at a time (core work only: the caller's thread
+        /// waits, and nothing here touches a Unity API), with the result a one-thread scan gives. Rows whose key survives
+        /// keep their identity, checkbox and overrides.
+        /// </summary>
         public void Scan()
         {
             RunDiagnostics = new DiagnosticBag();
             var full = new List<string>();
             foreach (var input in m_Inputs) full.Add(m_Converter.GetFullPath(ProjectPaths.ToFull(input, ProjectRoot)));
             var planned = m_Converter.Plan(full, Options, RunDiagnostics);
+            var sources = planned.ConvertAll(path => ProjectPaths.ToProject(path, ProjectRoot));
+            var converted = ParallelWork.Map(planned.Count, Jobs, i => m_Converter.Convert(planned[i], OptionsFor(sources[i])));
             m_Files.Clear();
             m_FileSources.Clear();
-            foreach (var path in planned)
+            for (var i = 0; i < planned.Count; i++)
             {
-                var source = ProjectPaths.ToProject(path, ProjectRoot);
-                m_Files.Add(ConvertFile(path, source));
-                m_FileSources.Add(source);
+                m_Files.Add(Learn(planned[i], sources[i], converted[i]));
+                m_FileSources.Add(sources[i]);
             }
             RebuildItems();
         }
@@ -301,9 +308,11 @@ namespace MaterialConverter.Workflow
         /// by the file that defines it, which is only known once the file was read: a file read for the first time with
         /// overrides waiting for it (a restored state) is therefore converted a second time.
         /// </summary>
-        private FileResult ConvertFile(string fullPath, string source)
+        private FileResult ConvertFile(string fullPath, string source) => Learn(fullPath, source, m_Converter.Convert(fullPath, OptionsFor(source)));
+
+        /// <summary>Records which material each key of <paramref name="result"/> names; converts again when that brings overrides (see <see cref="ConvertFile"/>).</summary>
+        private FileResult Learn(string fullPath, string source, FileResult result)
         {
-            var result = m_Converter.Convert(fullPath, OptionsFor(source));
             var learned = false;
             foreach (var material in result.Materials)
             {

@@ -8,6 +8,7 @@ using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.Options;
 using MaterialConverter.Octane.Io;
 using MaterialConverter.Pipeline;
+using MaterialConverter.Report;
 using Newtonsoft.Json;
 
 namespace MaterialConverter.Cli
@@ -15,7 +16,9 @@ namespace MaterialConverter.Cli
     /// <summary>
     /// <c>matconv convert INPUT... --out DIR</c>: converts every material of the given files and folders to one <c>.ocs</c>
     /// per material (<c>DIR/&lt;source file&gt;/&lt;material&gt;.ocs</c>), writes <c>DIR/report.json</c> (with each material's
-    /// preview difference) and, with <c>--report FILE.html</c>, the HTML report; then prints a summary.
+    /// preview difference) and, with <c>--report FILE.html</c>, the HTML report; then prints a summary. Files convert and
+    /// preview on every core (<c>--jobs N</c> to choose), with the same output as on one; previews are cached between runs
+    /// (<see cref="PreviewCache"/>: <c>--cache DIR</c>, <c>--no-cache</c>).
     /// Files it did not write are never overwritten without <c>--force</c> (see <see cref="OutputManifest"/>).
     /// Exit codes: 0 converted, 1 some material or output has an Error diagnostic, 2 usage or I/O error.
     /// </summary>
@@ -41,6 +44,9 @@ namespace MaterialConverter.Cli
             var htmlReport = new Option<string?>("--report") { Description = "Also write a self-contained HTML report (swatches, graph diagrams) at this path inside --out, e.g. report.html." };
             var noPreview = new Option<bool>("--no-preview") { Description = "Skip the preview swatches and appearance difference." };
             var project = new Option<string?>("--project") { Description = "Unity project (or package) folder whose .meta files resolve the texture GUIDs of .mat inputs; inferred from the Assets folder when absent." };
+            var jobs = new Option<int?>("--jobs", "-j") { Description = "How many files and materials to convert and preview at once (default: every core). The output is the same for any number." };
+            var cache = new Option<string?>("--cache") { Description = "Where previews are cached between runs (default: " + PreviewCache.DefaultFolder + " in the --out folder). A re-run over unchanged inputs and options draws nothing." };
+            var noCache = new Option<bool>("--no-cache") { Description = "Neither read nor write the preview cache." };
             var octaneVersion = new Option<string?>("--octane-version") { Description = "The Octane the graphs are for: " + OctaneVersion.Names + " (default: the options file's, else " + OctaneVersion.Latest + "). Newer features get an equivalent, each reported." };
             var command = new Command("convert", "Convert source materials to Octane OCS graphs, with a report of every decision.");
             command.Add(inputs);
@@ -52,17 +58,29 @@ namespace MaterialConverter.Cli
             command.Add(noPreview);
             command.Add(project);
             command.Add(octaneVersion);
+            command.Add(jobs);
+            command.Add(cache);
+            command.Add(noCache);
             command.SetAction(parsed => Run(parsed.GetValue(inputs) ?? new string[0], parsed.GetValue(outDir)!, parsed.GetValue(optionsFile),
                 parsed.GetValue(force), parsed.GetValue(quiet), output, error, parsed.GetValue(htmlReport), !parsed.GetValue(noPreview), parsed.GetValue(project),
-                parsed.GetValue(octaneVersion)));
+                parsed.GetValue(octaneVersion), parsed.GetValue(jobs), parsed.GetValue(noCache) ? null : parsed.GetValue(cache) ?? "", parsed.GetValue(noCache)));
             return command;
         }
 
         /// <param name="project">The Unity project whose .meta files resolve .mat texture GUIDs; null infers it per file.</param>
         /// <param name="octaneVersion">An Octane generation name ("2022.1") that replaces the options file's; null keeps it.</param>
+        /// <param name="jobs">How many threads convert and preview; null for every core.</param>
+        /// <param name="cacheFolder">Where the preview cache lives; "" or null for <see cref="PreviewCache.DefaultFolder"/> in the output folder.</param>
+        /// <param name="noCache">True to run without the preview cache.</param>
         public static int Run(IReadOnlyList<string> inputs, string outDir, string? optionsPath, bool force, bool quiet, TextWriter output, TextWriter error,
-            string? htmlReportPath = null, bool preview = true, string? project = null, string? octaneVersion = null)
+            string? htmlReportPath = null, bool preview = true, string? project = null, string? octaneVersion = null, int? jobs = null,
+            string? cacheFolder = null, bool noCache = false)
         {
+            if (jobs.HasValue && jobs.Value < 1)
+            {
+                error.WriteLine("matconv: --jobs must be at least 1.");
+                return UsageOrIoError;
+            }
             var clock = Stopwatch.StartNew();
             ConversionOptions options;
             try
@@ -113,17 +131,24 @@ namespace MaterialConverter.Cli
                 return UsageOrIoError;
             }
 
-            var previews = preview || htmlReportPath != null ? new PreviewOutput(options) : null;
+            var reportRelative = htmlReportPath != null ? PreviewOutput.ReportPath(root, htmlReportPath) : null;
+            var swatches = reportRelative != null ? new SwatchFiles(manifest, HtmlReport.FilesFolder(reportRelative), force) : null;
+            PreviewOutput? previews = null;
+            if (preview || htmlReportPath != null)
+            {
+                var settings = PreviewOutput.SettingsFor(options);
+                var cacheRoot = string.IsNullOrEmpty(cacheFolder) ? Path.Combine(root, PreviewCache.DefaultFolder) : Path.GetFullPath(cacheFolder!);
+                previews = new PreviewOutput(settings, swatches, noCache ? null : new PreviewCache(cacheRoot, options, settings));
+            }
             var progress = new ProgressLine(error, plan.Count);
             var files = new List<FileResult>();
             var outputs = new Dictionary<MaterialResult, string>();
             var folders = new OutputNames();
             var outputErrors = 0;
-            for (var i = 0; i < plan.Count; i++)
+            var i = 0;
+            foreach (var file in runner.ConvertAll(plan, jobs ?? ParallelWork.DefaultJobs, previews != null ? previews.Preview : null))
             {
-                progress.Show(i, plan[i]);
-                var file = runner.Convert(plan[i]);
-                previews?.Preview(file);
+                progress.Show(i++, file.Path);
                 files.Add(file);
                 var folder = folders.Claim(Path.GetFileNameWithoutExtension(file.Path), "");
                 var names = new OutputNames();
@@ -155,10 +180,14 @@ namespace MaterialConverter.Cli
             var manifestProblem = manifest.Save();
             if (reportProblem != null) error.WriteLine(reportProblem);
             if (htmlProblem != null) error.WriteLine(htmlProblem);
+            var swatchProblems = swatches?.Problems ?? new List<Diagnostic>();
+            foreach (var problem in swatchProblems) error.WriteLine(problem);
             if (manifestProblem != null) error.WriteLine(manifestProblem);
 
             ConsoleSummary.Write(files, outputs, root, quiet, output);
-            var anyErrors = runDiagnostics.HasErrors || outputErrors > 0 || reportProblem != null || htmlProblem != null
+            if (!quiet && previews?.Cache is PreviewCache used)
+                output.WriteLine("Previews: " + used.Misses + " drawn, " + used.Hits + " from the cache in " + used.Folder + ".");
+            var anyErrors = runDiagnostics.HasErrors || outputErrors > 0 || reportProblem != null || htmlProblem != null || swatchProblems.Count > 0
                 || files.Any(f => f.Diagnostics.HasErrors || f.Materials.Any(m => m.Diagnostics.HasErrors));
             return manifestProblem != null ? UsageOrIoError : anyErrors ? HasErrors : Converted;
         }

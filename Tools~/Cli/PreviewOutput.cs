@@ -9,36 +9,116 @@ using MaterialConverter.Report;
 namespace MaterialConverter.Cli
 {
     /// <summary>
-    /// The preview half of <c>matconv convert</c>: swatches and appearance difference for every material (images decoded
-    /// by <see cref="StbTextureSource"/>, each once), and <c>--report FILE.html</c> written through the manifest like
-    /// every other output, so it never replaces a file matconv did not write.
+    /// The preview half of <c>matconv convert</c>: swatches and appearance difference for every material, on whichever
+    /// thread the runner gives it. Images are decoded by <see cref="StbTextureSource"/> once per run, reduced to what a swatch
+    /// needs; each swatch goes to the report's swatch folder (and the cache) as PNG the moment it is drawn, and its pixels
+    /// are dropped, so a material costs kilobytes however many there are. A material the <see cref="PreviewCache"/> knows
+    /// is not drawn at all. The HTML report is written through the manifest like every other output, so it never replaces
+    /// a file matconv did not write. Thread-safe.
     /// </summary>
     public sealed class PreviewOutput
     {
-        private readonly ITextureSource m_Textures = new CachingTextureSource(new StbTextureSource());
+        private readonly CachingTextureSource m_Textures;
         private readonly PreviewSettings m_Settings;
+        private readonly PreviewCache? m_Cache;
+        private readonly SwatchFiles? m_ReportSwatches;
+        private readonly ISwatchStore? m_Store;
 
-        public PreviewOutput(ConversionOptions options)
+        /// <param name="reportSwatches">The HTML report's swatch files, or null without a report.</param>
+        /// <param name="cache">The preview cache, or null when it is off.</param>
+        public PreviewOutput(PreviewSettings settings, SwatchFiles? reportSwatches, PreviewCache? cache)
         {
-            m_Settings = new PreviewSettings { ReviewThreshold = options.ReviewThreshold };
+            m_Settings = settings;
+            var texels = m_Settings.Swatch.TexelsNeeded;
+            m_Textures = new CachingTextureSource(new StbTextureSource(texels), CachingTextureSource.DefaultBudgetBytes, texels);
+            m_Cache = cache;
+            m_ReportSwatches = reportSwatches;
+            m_Store = reportSwatches == null && cache == null ? null : new Stores(reportSwatches, cache);
         }
 
-        public void Preview(FileResult file)
+        /// <summary>The preview cache this run reads and writes, or null when it is off.</summary>
+        public PreviewCache? Cache => m_Cache;
+
+        /// <summary>What a run's previews draw: the default swatch, and the options' review threshold.</summary>
+        public static PreviewSettings SettingsFor(ConversionOptions options) => new PreviewSettings { ReviewThreshold = options.ReviewThreshold };
+
+        /// <summary>Gives <paramref name="material"/> its preview: from the cache when it has it, else drawn (and then cached).</summary>
+        public void Preview(FileResult file, MaterialResult material)
         {
-            foreach (var material in file.Materials) material.AddPreview(m_Textures, m_Settings);
+            var key = m_Cache?.KeyOf(file, material);
+            var cached = key != null ? m_Cache!.Find(key, m_ReportSwatches) : null;
+            if (cached != null)
+            {
+                material.AttachPreview(cached);
+                return;
+            }
+            var recorder = m_Cache != null ? new RecordingTextureSource(m_Textures) : null;
+            var preview = material.AddPreview((ITextureSource?)recorder ?? m_Textures, m_Settings);
+            preview.DropPixels(m_Store);
+            if (key != null) m_Cache!.Put(key, preview, recorder!.Paths);
         }
 
-        /// <summary>Writes the HTML report at <paramref name="path"/> (relative to the output folder, or absolute inside it); returns why not, or null.</summary>
+        /// <summary>Writes the HTML report's pages at <paramref name="path"/> (relative to the output folder, or absolute inside it); returns why not, or null.</summary>
         public static Diagnostic? WriteHtml(OutputManifest manifest, string root, string path, IReadOnlyList<FileResult> files,
             IReadOnlyDictionary<MaterialResult, string> outputs, bool force)
         {
-            var relative = Path.IsPathRooted(path) ? Path.GetRelativePath(root, path) : path;
-            relative = relative.Replace('\\', '/');
-            if (relative.StartsWith("../", System.StringComparison.Ordinal) || relative == ".." || Path.IsPathRooted(relative))
+            var relative = ReportPath(root, path);
+            if (relative == null)
                 return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(path),
                     "the HTML report must be written inside the output folder", "not written; give a name such as report.html");
-            var html = HtmlReport.Write(files, outputs);
-            return manifest.Write(relative, System.Text.Encoding.UTF8.GetBytes(html), force);
+            Diagnostic? first = null;
+            foreach (var page in HtmlReport.Pages(files, outputs, relative))
+                first ??= manifest.Write(page.Key, System.Text.Encoding.UTF8.GetBytes(page.Value), force);
+            manifest.RemoveStale(HtmlReport.FilesFolder(relative));
+            return first;
+        }
+
+        /// <summary>The report's path relative to the output folder (forward slashes), or null when it would leave it.</summary>
+        public static string? ReportPath(string root, string path)
+        {
+            var relative = Path.IsPathRooted(path) ? Path.GetRelativePath(root, path) : path;
+            relative = relative.Replace('\\', '/');
+            if (relative.StartsWith("../", System.StringComparison.Ordinal) || relative == ".." || Path.IsPathRooted(relative)) return null;
+            return relative;
+        }
+
+        /// <summary>A drawn swatch's PNG into the cache and the report, under the one content name both use.</summary>
+        private sealed class Stores : ISwatchStore
+        {
+            private readonly SwatchFiles? m_Report;
+            private readonly PreviewCache? m_Cache;
+
+            public Stores(SwatchFiles? report, PreviewCache? cache)
+            {
+                m_Report = report;
+                m_Cache = cache;
+            }
+
+            public string Store(byte[] png)
+            {
+                var name = m_Cache?.StorePng(png);
+                return m_Report?.Store(png) ?? name!;
+            }
+        }
+
+        /// <summary>The images one preview asked for, so its cache entry can check them next time.</summary>
+        private sealed class RecordingTextureSource : ITextureSource
+        {
+            private readonly ITextureSource m_Inner;
+            private readonly HashSet<string> m_Paths = new HashSet<string>(System.StringComparer.Ordinal);
+
+            public RecordingTextureSource(ITextureSource inner)
+            {
+                m_Inner = inner;
+            }
+
+            public IReadOnlyCollection<string> Paths => m_Paths;
+
+            public TextureImage? Load(string path, out string? problem)
+            {
+                m_Paths.Add(path);
+                return m_Inner.Load(path, out problem);
+            }
         }
     }
 }

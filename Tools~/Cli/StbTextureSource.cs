@@ -6,12 +6,23 @@ using StbImageSharp;
 namespace MaterialConverter.Cli
 {
     /// <summary>
-    /// The preview's images from disk, decoded by StbImageSharp: PNG, JPEG, TGA, BMP, PSD, GIF (first frame) and Radiance
-    /// HDR. EXR, TIFF and DDS are recognised by their signature and refused with a reason, as are files too large to be a
-    /// sensible texture; nothing here throws on a bad file.
+    /// The preview's images from disk: PNG through <see cref="PngDecoder"/> (native inflate, reduced row by row as it
+    /// decodes), the rest and the PNGs it leaves by StbImageSharp: JPEG, TGA, BMP, PSD, GIF (first frame) and Radiance HDR.
+    /// StbImageSharp has no reduced-scale decoding (its JPEG decoder always runs the full inverse DCT), so its images are
+    /// reduced to what the swatch needs the moment they are decoded, and the full-size pixels are dropped with the decoder's
+    /// buffer. EXR, TIFF and DDS are recognised by their signature and refused with a reason, as are files too large to be
+    /// a sensible texture; nothing here throws on a bad file. Thread-safe.
     /// </summary>
     public sealed class StbTextureSource : ITextureSource
     {
+        private readonly int m_TexelsNeeded;
+
+        /// <param name="texelsNeeded">The texels each side of an image keeps (<see cref="SwatchOptions.TexelsNeeded"/>); 0 keeps up to <see cref="TextureImage.MaxSize"/>.</param>
+        public StbTextureSource(int texelsNeeded = 0)
+        {
+            m_TexelsNeeded = texelsNeeded;
+        }
+
         /// <summary>Larger files are not read for a 128-pixel swatch.</summary>
         public const long MaxFileBytes = 256L * 1024 * 1024;
         /// <summary>Larger images (declared in the header) are not decoded: 16384 x 16384 RGBA is already 1 GiB.</summary>
@@ -40,6 +51,16 @@ namespace MaterialConverter.Cli
                     problem = unsupported + " is not a format the preview decodes";
                     return null;
                 }
+                if (PngDecoder.IsPng(bytes))
+                {
+                    var outcome = PngDecoder.Decode(bytes, m_TexelsNeeded, MaxPixels, out var png, out var why);
+                    if (outcome == PngDecoder.Outcome.Decoded) return png;
+                    if (outcome == PngDecoder.Outcome.Failed)
+                    {
+                        problem = "it could not be decoded (" + why + ")";
+                        return null;
+                    }
+                }
                 using (var stream = new MemoryStream(bytes, false))
                 {
                     var header = ImageInfo.FromStream(stream);
@@ -57,10 +78,10 @@ namespace MaterialConverter.Cli
                 if (IsRadiance(bytes))
                 {
                     var hdr = ImageResultFloat.FromMemory(bytes, ColorComponents.RedGreenBlueAlpha);
-                    return TextureImage.FromRgbaFloat(hdr.Width, hdr.Height, hdr.Data, true);
+                    return TextureImage.FromRgbaFloat(hdr.Width, hdr.Height, hdr.Data, true, m_TexelsNeeded);
                 }
                 var image = ImageResult.FromMemory(bytes, ColorComponents.RedGreenBlueAlpha);
-                return TextureImage.FromRgba8(image.Width, image.Height, image.Data);
+                return TextureImage.FromRgba8(image.Width, image.Height, image.Data, m_TexelsNeeded);
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is InvalidOperationException
                 || e is ArgumentException || e is IndexOutOfRangeException || e is NotSupportedException || e is OverflowException)

@@ -297,8 +297,8 @@ namespace MaterialConverter.Tests.Preview
                 .Add("a.png", MemoryTextureSource.Solid(16, 16, 1, 2, 3))
                 .Add("b.png", MemoryTextureSource.Solid(16, 16, 1, 2, 3))
                 .Add("c.png", MemoryTextureSource.Solid(16, 16, 1, 2, 3));
-            // Room for two 16 x 16 images (16 KiB each at the cache's estimate).
-            var cache = new CachingTextureSource(inner, 2 * 16 * 16 * 64);
+            // Room for two 16 x 16 images as they are held before anything samples them (their RGBA bytes, 1 KiB each).
+            var cache = new CachingTextureSource(inner, 2 * 16 * 16 * 4);
             cache.Load("a.png", out _);
             cache.Load("b.png", out _);
             cache.Load("a.png", out _);

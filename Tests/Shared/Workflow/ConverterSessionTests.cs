@@ -32,6 +32,27 @@ namespace MaterialConverter.Tests.Workflow
         }
 
         [Test]
+        public void GivenManyFiles_WhenScannedOnOneThreadAndOnFour_ThenItemsDiagnosticsAndGraphsAreTheSame()
+        {
+            string[] Scan(int jobs)
+            {
+                var fixture = new WorkflowFixture();
+                for (var i = 0; i < 12; i++)
+                    fixture.FileSystem.AddFile(WorkflowFixture.Root + "/Assets/Lib" + i + "/model.obj", "mtllib model.mtl\nusemtl Red\nf 1 2 3\n")
+                        .AddFile(WorkflowFixture.Root + "/Assets/Lib" + i + "/model.mtl", WorkflowFixture.BoxMtl.Replace("Ns 200", "Ns " + (10 + i)));
+                fixture.Session.Jobs = jobs;
+                var session = fixture.Scanned();
+                return session.Items.Select(item => item.Key + " " + item.Status + " "
+                    + string.Join("; ", item.Result.Diagnostics.Select(d => d.ToString()))
+                    + " " + MaterialConverter.Octane.Io.OcsWriter.Write(item.Result.Build.Document).Xml).ToArray();
+            }
+
+            var one = Scan(1);
+            Assert.That(one, Has.Length.EqualTo(4 + 12 * 3));
+            Assert.That(Scan(4), Is.EqualTo(one));
+        }
+
+        [Test]
         public void GivenAMissingTexture_WhenScanned_ThenTheItemIsLostAndReviewIsSuggested()
         {
             var fixture = new WorkflowFixture();

@@ -16,11 +16,12 @@ using Newtonsoft.Json.Linq;
 
 namespace MaterialConverter.Tests.Report
 {
-    /// <summary>report.html checked as a document (AngleSharp): self-contained, every material with both swatches, graph and diagnostics.</summary>
+    /// <summary>report.html checked as a document (AngleSharp): nothing fetched but its own swatch files, every material with both swatches, graph and diagnostics.</summary>
     [TestFixture]
     public class HtmlReportTests
     {
         private static IDocument? s_Samples;
+        private static string? s_OutDir;
         private static JObject? s_Json;
 
         private static string Samples => Path.Combine(TestPaths.PackageRoot, "Samples~");
@@ -30,7 +31,7 @@ namespace MaterialConverter.Tests.Report
         {
             if (s_Samples == null || s_Json == null)
             {
-                var outDir = Path.Combine(TestPaths.NewTempFolder(), "out");
+                var outDir = s_OutDir = Path.Combine(TestPaths.NewTempFolder(), "out");
                 var o = new StringWriter();
                 var e = new StringWriter();
                 var exit = Program.Run(new[] { "convert", Samples, "--out", outDir, "--report", "report.html", "--quiet" }, o, e);
@@ -59,7 +60,7 @@ namespace MaterialConverter.Tests.Report
         }
 
         [Test]
-        public void GivenTheSamples_ThenEveryMaterialSectionHasBothSwatchesAsInlinePngs()
+        public void GivenTheSamples_ThenEveryMaterialSectionHasBothSwatchesAsPngFilesBesideThePage()
         {
             var doc = SamplesReport(out _);
             var sections = doc.QuerySelectorAll("section.material[data-material]");
@@ -71,8 +72,8 @@ namespace MaterialConverter.Tests.Report
                 foreach (var img in images)
                 {
                     var src = img.GetAttribute("src")!;
-                    Assert.That(src, Does.StartWith("data:image/png;base64,"));
-                    var png = Convert.FromBase64String(src.Substring("data:image/png;base64,".Length));
+                    Assert.That(src, Does.StartWith("report_files/swatches/"));
+                    var png = File.ReadAllBytes(Path.Combine(s_OutDir!, src));
                     Assert.That(png.Take(4), Is.EqualTo(new byte[] { 137, 80, 78, 71 }));
                     Assert.That(img.GetAttribute("alt"), Does.Contain("approximate"));
                 }
@@ -131,14 +132,16 @@ namespace MaterialConverter.Tests.Report
         }
 
         [Test]
-        public void GivenTheSamples_ThenThePageIsSelfContained()
+        public void GivenTheSamples_ThenThePageFetchesNothingButItsOwnSwatchFiles()
         {
             var doc = SamplesReport(out _);
             Assert.That(doc.QuerySelectorAll("script, link, iframe, object, embed"), Is.Empty);
             foreach (var element in doc.QuerySelectorAll("[src], [href]"))
             {
                 var reference = element.GetAttribute("src") ?? element.GetAttribute("href")!;
-                Assert.That(reference.StartsWith("data:", StringComparison.Ordinal) || reference.StartsWith("#", StringComparison.Ordinal), Is.True, reference);
+                if (reference.StartsWith("#", StringComparison.Ordinal)) continue;
+                Assert.That(reference, Does.StartWith("report_files/swatches/"));
+                Assert.That(File.Exists(Path.Combine(s_OutDir!, reference)), Is.True, reference);
             }
             Assert.That(doc.QuerySelectorAll("style").Length, Is.EqualTo(1));
             Assert.That(doc.QuerySelector("style")!.TextContent, Does.Not.Contain("url("));

@@ -1,0 +1,202 @@
+using System;
+using System.Buffers.Binary;
+using System.IO;
+using System.IO.Compression;
+using MaterialConverter.Preview;
+
+namespace MaterialConverter.Cli
+{
+    /// <summary>
+    /// Decodes a PNG (W3C PNG specification, 3rd edition: chunks, zlib stream, the five scanline filters) one scanline at
+    /// a time straight into a <see cref="TextureImageBuilder"/>, which reduces it to what the swatch needs as the rows come:
+    /// the full-size image never exists, only two scanlines and the reduced image. Inflating goes through .NET's native
+    /// zlib, several times faster than a managed inflater. It covers what textures use (8 and 16 bits per channel, grey,
+    /// grey + alpha, RGB, RGBA, 8-bit palette with tRNS, not interlaced); anything else is left to StbImageSharp.
+    /// 16-bit samples keep their high byte, as StbImageSharp's 8-bit conversion does.
+    /// </summary>
+    public static class PngDecoder
+    {
+        public enum Outcome
+        {
+            Decoded,
+            /// <summary>A valid PNG this decoder leaves to another (interlaced, fewer than 8 bits per sample).</summary>
+            NotHandled,
+            Failed,
+        }
+
+        private static readonly byte[] s_Signature = { 137, 80, 78, 71, 13, 10, 26, 10 };
+
+        public static bool IsPng(byte[] bytes) => bytes.Length >= 8 && bytes.AsSpan(0, 8).SequenceEqual(s_Signature);
+
+        /// <summary>Decodes <paramref name="png"/>, reduced for <paramref name="texelsNeeded"/>; on failure <paramref name="problem"/> says why.</summary>
+        public static Outcome Decode(byte[] png, int texelsNeeded, long maxPixels, out TextureImage? image, out string? problem)
+        {
+            image = null;
+            problem = null;
+            int width = 0, height = 0, depth = 0, colour = -1;
+            byte[]? palette = null, transparency = null;
+            var data = new MemoryStream();
+            var offset = 8;
+            while (offset + 12 <= png.Length)
+            {
+                var length = BinaryPrimitives.ReadInt32BigEndian(png.AsSpan(offset));
+                if (length < 0 || offset + 12L + length > png.Length) return Fail("a chunk runs past the end of the file", out problem);
+                var type = png.AsSpan(offset + 4, 4);
+                var body = png.AsSpan(offset + 8, length);
+                offset += 12 + length;
+                if (type.SequenceEqual("IHDR"u8))
+                {
+                    if (length < 13) return Fail("its header is too short", out problem);
+                    width = BinaryPrimitives.ReadInt32BigEndian(body);
+                    height = BinaryPrimitives.ReadInt32BigEndian(body.Slice(4));
+                    depth = body[8];
+                    colour = body[9];
+                    if (body[12] != 0 || depth < 8 || (colour == 3 && depth != 8)) return Outcome.NotHandled;
+                    if (width <= 0 || height <= 0) return Fail("its header gives no size", out problem);
+                    if ((long)width * height > maxPixels) return Fail("its " + width + " x " + height + " pixels exceed the preview's limit", out problem);
+                    if (Channels(colour) == 0 || (depth != 8 && depth != 16)) return Fail("its header names colour type " + colour + " at " + depth + " bits", out problem);
+                }
+                else if (type.SequenceEqual("PLTE"u8)) palette = body.ToArray();
+                else if (type.SequenceEqual("tRNS"u8)) transparency = body.ToArray();
+                else if (type.SequenceEqual("IDAT"u8)) data.Write(body);
+                else if (type.SequenceEqual("IEND"u8)) break;
+            }
+            if (colour < 0) return Fail("it has no header chunk", out problem);
+            if (colour == 3 && (palette == null || palette.Length < 3)) return Fail("its palette is missing", out problem);
+            data.Position = 0;
+            try
+            {
+                using var zlib = new ZLibStream(data, CompressionMode.Decompress);
+                image = Rows(zlib, width, height, depth, colour, palette, transparency, texelsNeeded);
+                return Outcome.Decoded;
+            }
+            catch (Exception e) when (e is InvalidDataException || e is EndOfStreamException)
+            {
+                return Fail("its image data is damaged (" + e.Message.TrimEnd('.') + ")", out problem);
+            }
+        }
+
+        private static Outcome Fail(string why, out string? problem)
+        {
+            problem = why;
+            return Outcome.Failed;
+        }
+
+        private static int Channels(int colour) => colour switch { 0 => 1, 2 => 3, 3 => 1, 4 => 2, 6 => 4, _ => 0 };
+
+        private static TextureImage Rows(Stream zlib, int width, int height, int depth, int colour, byte[]? palette, byte[]? transparency, int texelsNeeded)
+        {
+            var bytesPerSample = depth / 8;
+            var pixelBytes = Channels(colour) * bytesPerSample;
+            var stride = width * pixelBytes;
+            var line = new byte[stride];
+            var previous = new byte[stride];
+            var rgba = new byte[width * 4];
+            var builder = new TextureImageBuilder(width, height, texelsNeeded);
+            for (var y = 0; y < height; y++)
+            {
+                var filter = zlib.ReadByte();
+                if (filter < 0) throw new EndOfStreamException("the image data ends after " + y + " of " + height + " rows");
+                zlib.ReadExactly(line);
+                Unfilter(filter, line, previous, pixelBytes);
+                ToRgba(line, rgba, width, bytesPerSample, colour, palette, transparency);
+                builder.AddRow(rgba, 0);
+                (line, previous) = (previous, line);
+            }
+            return builder.Build();
+        }
+
+        /// <summary>Undoes one scanline's filter in place (PNG specification, section 7.3 / 9), against the unfiltered line above.</summary>
+        private static void Unfilter(int filter, byte[] line, byte[] above, int bpp)
+        {
+            switch (filter)
+            {
+                case 0:
+                    return;
+                case 1:
+                    for (var i = bpp; i < line.Length; i++) line[i] += line[i - bpp];
+                    return;
+                case 2:
+                    for (var i = 0; i < line.Length; i++) line[i] += above[i];
+                    return;
+                case 3:
+                    for (var i = 0; i < line.Length; i++) line[i] += (byte)(((i >= bpp ? line[i - bpp] : 0) + above[i]) >> 1);
+                    return;
+                case 4:
+                    for (var i = 0; i < line.Length; i++)
+                    {
+                        int a = i >= bpp ? line[i - bpp] : 0, b = above[i], c = i >= bpp ? above[i - bpp] : 0;
+                        int p = a + b - c, pa = Math.Abs(p - a), pb = Math.Abs(p - b), pc = Math.Abs(p - c);
+                        line[i] += (byte)(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+                    }
+                    return;
+                default:
+                    throw new InvalidDataException("a row has the unknown filter type " + filter);
+            }
+        }
+
+        /// <summary>One unfiltered scanline as 8-bit RGBA; 16-bit samples keep their high byte; tRNS makes its colour transparent.</summary>
+        private static void ToRgba(byte[] line, byte[] rgba, int width, int bytesPerSample, int colour, byte[]? palette, byte[]? transparency)
+        {
+            var step = bytesPerSample;
+            for (var x = 0; x < width; x++)
+            {
+                var o = x * 4;
+                switch (colour)
+                {
+                    case 0:
+                    {
+                        var g = line[x * step];
+                        rgba[o] = rgba[o + 1] = rgba[o + 2] = g;
+                        rgba[o + 3] = transparency != null && transparency.Length >= 2 && Sample(line, x * step, step) == BinaryPrimitives.ReadUInt16BigEndian(transparency) ? (byte)0 : (byte)255;
+                        break;
+                    }
+                    case 2:
+                    {
+                        var i = x * 3 * step;
+                        rgba[o] = line[i];
+                        rgba[o + 1] = line[i + step];
+                        rgba[o + 2] = line[i + 2 * step];
+                        rgba[o + 3] = transparency != null && transparency.Length >= 6
+                            && Sample(line, i, step) == BinaryPrimitives.ReadUInt16BigEndian(transparency)
+                            && Sample(line, i + step, step) == BinaryPrimitives.ReadUInt16BigEndian(transparency.AsSpan(2))
+                            && Sample(line, i + 2 * step, step) == BinaryPrimitives.ReadUInt16BigEndian(transparency.AsSpan(4)) ? (byte)0 : (byte)255;
+                        break;
+                    }
+                    case 3:
+                    {
+                        var index = line[x];
+                        if (index * 3 + 2 < palette!.Length)
+                        {
+                            rgba[o] = palette[index * 3];
+                            rgba[o + 1] = palette[index * 3 + 1];
+                            rgba[o + 2] = palette[index * 3 + 2];
+                        }
+                        else rgba[o] = rgba[o + 1] = rgba[o + 2] = 0;
+                        rgba[o + 3] = transparency != null && index < transparency.Length ? transparency[index] : (byte)255;
+                        break;
+                    }
+                    case 4:
+                    {
+                        var i = x * 2 * step;
+                        rgba[o] = rgba[o + 1] = rgba[o + 2] = line[i];
+                        rgba[o + 3] = line[i + step];
+                        break;
+                    }
+                    default:
+                    {
+                        var i = x * 4 * step;
+                        rgba[o] = line[i];
+                        rgba[o + 1] = line[i + step];
+                        rgba[o + 2] = line[i + 2 * step];
+                        rgba[o + 3] = line[i + 3 * step];
+                        break;
+                    }
+                }
+            }
+        }
+
+        /// <summary>A sample's full value (8 or 16 bits), as tRNS compares it.</summary>
+        private static int Sample(byte[] line, int i, int bytesPerSample) => bytesPerSample == 1 ? line[i] : (line[i] << 8) | line[i + 1];
+    }
+}

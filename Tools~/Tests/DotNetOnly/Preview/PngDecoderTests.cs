@@ -1,0 +1,87 @@
+using System;
+using System.Linq;
+using MaterialConverter.Cli;
+using MaterialConverter.Preview;
+using NUnit.Framework;
+using StbImageSharp;
+
+namespace MaterialConverter.Tests.Preview
+{
+    /// <summary>The CLI's own PNG decoder against StbImageSharp as the oracle, and what it keeps of a large image.</summary>
+    [TestFixture]
+    public class PngDecoderTests
+    {
+        private static byte[] Samples(int width, int height, int channels, int seed)
+        {
+            var samples = new byte[width * height * channels];
+            var state = (uint)seed;
+            for (var i = 0; i < samples.Length; i++)
+            {
+                state = state * 1664525u + 1013904223u;
+                samples[i] = (byte)(state >> 24);
+            }
+            return samples;
+        }
+
+        [TestCase(0)]
+        [TestCase(2)]
+        [TestCase(4)]
+        [TestCase(6)]
+        public void GivenEveryFilterInOneImage_WhenDecodedUnreduced_ThenItMatchesStbImageSharp(int colourType)
+        {
+            var channels = colourType switch { 0 => 1, 2 => 3, 4 => 2, _ => 4 };
+            var png = TestPng.Encode(13, 10, colourType, Samples(13, 10, channels, colourType + 7), y => y % 5);
+            var outcome = PngDecoder.Decode(png, 0, long.MaxValue, out var image, out var problem);
+            Assert.That(outcome, Is.EqualTo(PngDecoder.Outcome.Decoded), problem);
+            var oracle = ImageResult.FromMemory(png, ColorComponents.RedGreenBlueAlpha);
+            Assert.That((image!.Width, image.Height), Is.EqualTo((13, 10)));
+            Assert.That(image.Pixels, Is.EqualTo(oracle.Data.Select(b => b * (1f / 255f)).ToArray()));
+        }
+
+        [Test]
+        public void GivenA512PngForA128Swatch_WhenDecoded_ThenItIsTheBoxFilteredHalfOfTheFullDecode()
+        {
+            var needed = new SwatchOptions().TexelsNeeded;
+            var png = TestPng.Noise(512, 512, 3);
+            Assert.That(PngDecoder.Decode(png, needed, long.MaxValue, out var image, out _), Is.EqualTo(PngDecoder.Outcome.Decoded));
+            var full = ImageResult.FromMemory(png, ColorComponents.RedGreenBlueAlpha);
+            var reference = TextureImage.FromRgba8(512, 512, full.Data, needed);
+            Assert.That((image!.Width, image.Height), Is.EqualTo((256, 256)), "the first level with a texel per swatch pixel (" + needed + ")");
+            Assert.That(image.Pixels, Is.EqualTo(reference.Pixels));
+        }
+
+        [Test]
+        public void GivenA512Png_WhenDecodedForASwatch_ThenTheFullSizeImageIsNeverAllocated()
+        {
+            // A smooth image compresses well, so what the decode allocates is its own working set, not the file.
+            var samples = new byte[512 * 512 * 3];
+            for (var i = 0; i < samples.Length; i++) samples[i] = (byte)(i / 1536);
+            var png = TestPng.Encode(512, 512, 2, samples, _ => 2);
+            PngDecoder.Decode(png, 215, long.MaxValue, out _, out _);
+            var before = GC.GetAllocatedBytesForCurrentThread();
+            Assert.That(PngDecoder.Decode(png, 215, long.MaxValue, out var image, out _), Is.EqualTo(PngDecoder.Outcome.Decoded));
+            var allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            const long fullRgba = 512 * 512 * 4;
+            Assert.That(image!.Width, Is.EqualTo(256));
+            Assert.That(allocated, Is.LessThan(fullRgba / 2), "the reduced image (256 KB) and a few rows, never the 1 MB full-size RGBA");
+        }
+
+        [Test]
+        public void GivenATruncatedPng_ThenItFailsWithAReason()
+        {
+            var png = TestPng.Noise(64, 64, 1);
+            var cut = png.Take(png.Length / 2).ToArray();
+            Assert.That(PngDecoder.Decode(cut, 0, long.MaxValue, out var image, out var problem), Is.EqualTo(PngDecoder.Outcome.Failed));
+            Assert.That(image, Is.Null);
+            Assert.That(problem, Does.Contain("chunk").Or.Contain("damaged").Or.Contain("ends"));
+        }
+
+        [Test]
+        public void GivenAPngLargerThanTheLimit_ThenItIsRefusedBeforeDecoding()
+        {
+            var png = TestPng.Noise(64, 64, 2);
+            Assert.That(PngDecoder.Decode(png, 0, 64 * 63, out _, out var problem), Is.EqualTo(PngDecoder.Outcome.Failed));
+            Assert.That(problem, Does.Contain("64 x 64"));
+        }
+    }
+}
