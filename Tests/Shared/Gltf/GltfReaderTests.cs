@@ -290,7 +290,7 @@ namespace MaterialConverter.Tests.Gltf
         {
             var folder = TestPaths.NewTempFolder();
             File.WriteAllBytes(Path.Combine(folder, "my tex.png"), s_Png);
-            var json = GltfTestSupport.Document("{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}},\"emissiveTexture\":{\"index\":1}}")
+            var json = GltfTestSupport.Document("{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}},\"emissiveTexture\":{\"index\":1},\"emissiveFactor\":[1,1,1]}")
                 .Replace("\"t0.png\"", "\"my%20tex.png\"").Replace("\"t1.png\"", "\"https://example.com/x.png\"");
 
             var document = GltfTestSupport.Read(json, path: Path.Combine(folder, "m.gltf"));
@@ -299,7 +299,11 @@ namespace MaterialConverter.Tests.Gltf
             Assert.That(textures[0].ResolvedPath, Is.EqualTo(Path.Combine(folder, "my tex.png")));
             Assert.That(textures[0].ResolvedHow, Is.EqualTo("as written"));
             Assert.That(textures[1].ResolvedPath, Is.Null);
-            Assert.That(GltfTestSupport.Single(document.Diagnostics, GltfCodes.RemoteImage).Severity, Is.EqualTo(Severity.Lost));
+            Assert.That(GltfTestSupport.Single(document.Diagnostics, GltfCodes.RemoteImage).Severity, Is.EqualTo(Severity.Info));
+            var converted = MaterialConverter.Pipeline.MaterialConversion.Convert(document.Materials[0], MaterialConverter.Model.Options.EffectiveOptions.Defaults,
+                MaterialConverter.Interpretation.Gltf.GltfInterpreter.Interpret);
+            Assert.That(converted.Diagnostics.Single(d => d.Code == MaterialConverter.Octane.Building.OctaneBuildCodes.MissingTexture).Severity, Is.EqualTo(Severity.Lost),
+                "the loss is reported once, where the graph leaves the texture out");
         }
 
         [Test]
