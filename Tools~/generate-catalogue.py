@@ -33,10 +33,11 @@ GROUPS = [
     ("Materials", [130, 277, 16, 17, 18, 120, 19, 159]),
     ("Value and constant nodes", [33, 31, 6, 9, 11, 57, 84]),
     ("Image textures", [34, 35, 36, 131]),
-    ("Texture operators", [39, 38, 106, 108, 46, 41, 51, 171, 174, 50, 107]),
+    ("Texture operators", [39, 38, 106, 108, 46, 41, 51, 171, 174, 50, 107, 334]),
     ("Transforms and projections", [67, 66, 27, 465, 78]),
     ("Displacement", [80, 97]),
     ("Emission", [54, 53]),
+    ("Media", [58]),
     ("Colour management", [163]),
     ("Graph output linkers", [30005, 30007]),
 ]

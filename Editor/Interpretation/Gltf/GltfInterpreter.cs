@@ -130,15 +130,16 @@ namespace MaterialConverter.Interpretation.Gltf
             var baseColor = SpecularWorkflow.BaseColor(diffuse, specular, metallic);
             var origin = new ValueOrigin("diffuseFactor + specularFactor (Khronos spec-gloss conversion)", at);
             s.BaseColor = diffuseMap != null
-                ? Product(diffuse[0] == 1 && diffuse[1] == 1 && diffuse[2] == 1 ? null : new[] { diffuse[0], diffuse[1], diffuse[2] }, TextureOf(diffuseMap, ColorSpace.Srgb, TextureChannel.Default, s), new ValueOrigin(ext + "diffuseFactor x diffuseTexture", diffuseMap.Location))
+                ? SurfaceInput.Product(new[] { diffuse[0], diffuse[1], diffuse[2] }, TextureOf(diffuseMap, ColorSpace.Srgb, TextureChannel.Default, s), new ValueOrigin(ext + "diffuseFactor x diffuseTexture", diffuseMap.Location))
                 : SurfaceInput.Color(baseColor[0], baseColor[1], baseColor[2], origin);
             s.Metalness = SurfaceInput.Scalar(metallic, origin);
             s.SpecularIor = SurfaceInput.Scalar(k_DefaultIor, origin);
             if (specularMap != null)
             {
+                // glossiness = glossinessFactor x texture.a, so roughness = 1 - factor x a, exactly (offset 1, scale -factor).
                 var rough = TextureOf(specularMap, ColorSpace.Linear, TextureChannel.Alpha, s);
-                rough.Invert = true;
-                s.SpecularRoughness = SurfaceInput.FromTexture(rough, new ValueOrigin("1 - " + ext + "specularGlossinessTexture.a", specularMap.Location));
+                s.SpecularRoughness = SurfaceInput.Affine(1, -glossiness, rough,
+                    new ValueOrigin("1 - " + (glossiness != 1 ? ext + "glossinessFactor x " : "") + ext + "specularGlossinessTexture.a", specularMap.Location), "exact: texture math nodes");
             }
             else
             {
@@ -146,7 +147,7 @@ namespace MaterialConverter.Interpretation.Gltf
             }
             var lost = new List<string>();
             if (diffuseMap != null) lost.Add("the diffuse map is used as base colour as it is (the conversion's darkening by specular is not applied per pixel)");
-            if (specularMap != null) lost.Add("the specular map's colour is dropped (the surface is kept dielectric) and only its glossiness (alpha) is used" + (glossiness != 1 ? ", as 1 - alpha (glossinessFactor " + F(glossiness) + " is not applied)" : ""));
+            if (specularMap != null) lost.Add("the specular map's colour is dropped (the surface is kept dielectric) and only its glossiness (alpha) is used");
             s.Diagnostics.Add(lost.Count > 0 ? Severity.Approximated : Severity.Info, GltfInterpretationCodes.SpecularGlossiness, at,
                 "'" + m.Name + "' uses the archived specular-glossiness model, converted to metallic-roughness" + (lost.Count > 0 ? ": " + string.Join("; ", lost) + "." : "."),
                 "metalness " + F(metallic) + ", base colour " + (diffuseMap != null ? "from the diffuse map" : Describe(baseColor)));
@@ -287,8 +288,11 @@ namespace MaterialConverter.Interpretation.Gltf
         }
 
         /// <summary>
-        /// KHR_materials_volume: attenuationColor is the colour white light turns into after attenuationDistance inside, which is
-        /// exactly Standard Surface's transmission_color at transmission_depth. Thickness only tells rasterizers how thick the mesh is.
+        /// KHR_materials_volume: attenuationColor is the colour white light turns into after attenuationDistance (metres) inside,
+        /// which is exactly Standard Surface's transmission_color at transmission_depth (Beer's law; Universal gets an Absorption
+        /// medium from it). Thickness = thicknessFactor x thicknessTexture.g only tells rasterizers how thick the mesh is, and a
+        /// thickness of 0 (the default factor, whatever the texture) makes the material thin-walled (the extension's README).
+        /// attenuationDistance absent is infinite: no absorption.
         /// </summary>
         private static void Volume(SourceMaterial m, SurfaceDescription s)
         {
@@ -304,7 +308,15 @@ namespace MaterialConverter.Interpretation.Gltf
                     "KHR_materials_volume has no effect without transmission or diffuse transmission.", "ignored it");
                 return;
             }
-            if (thickness == 0 && thicknessMap == null) return;
+            if (thickness == 0)
+            {
+                if (thicknessMap != null) Unused(m, s, ext + "thicknessFactor", thicknessMap);
+                var attenuation = m.Find(ext + "attenuationDistance") ?? m.Find(ext + "attenuationColor");
+                if (attenuation != null)
+                    s.Diagnostics.Add(Severity.Info, GltfInterpretationCodes.NoEffect, attenuation.Location,
+                        "The volume's attenuation acts inside a volume, but thicknessFactor " + F(thickness) + " makes the material thin-walled.", "no absorption");
+                return;
+            }
             s.ThinWalled = false;
             s.Diagnostics.Add(Severity.Info, GltfInterpretationCodes.VolumeThickness, volume.Location,
                 ext + "thicknessFactor " + F(thickness) + (thicknessMap != null ? " and " + thicknessMap.Slot : "") + " describe the mesh's thickness for rasterizers.",
@@ -342,7 +354,7 @@ namespace MaterialConverter.Interpretation.Gltf
             var color = Vector(m, s, ext + "diffuseTransmissionColorFactor", new[] { 1f, 1f, 1f }, 0, 1);
             s.SubsurfaceColor = ColorInput(m, s, ext + "diffuseTransmissionColorFactor", color, m.FindTexture(ext + "diffuseTransmissionColorTexture"), ColorSpace.Srgb, true)
                 ?? SurfaceInput.Color(1, 1, 1, Origin(present));
-            var volume = m.Find("KHR_materials_volume") != null && (Factor(m, s, "KHR_materials_volume.thicknessFactor", 0, 0, float.MaxValue) > 0 || m.FindTexture("KHR_materials_volume.thicknessTexture") != null);
+            var volume = m.Find("KHR_materials_volume") != null && Factor(m, s, "KHR_materials_volume.thicknessFactor", 0, 0, float.MaxValue) > 0;
             if (!volume)
             {
                 if (s.TransmissionWeight == null) s.ThinWalled = true;
@@ -488,7 +500,7 @@ namespace MaterialConverter.Interpretation.Gltf
             }
             var factor = m.Find(factorName);
             if (map != null)
-                s.Opacity = Product(alpha == 1 ? null : new[] { alpha }, TextureOf(map, ColorSpace.Linear, TextureChannel.Alpha, s),
+                s.Opacity = SurfaceInput.Product(new[] { alpha }, TextureOf(map, ColorSpace.Linear, TextureChannel.Alpha, s),
                     new ValueOrigin((alpha == 1 ? "" : factorName + ".a x ") + map.Slot + ".a", map.Location));
             else if (alpha < 1)
                 s.Opacity = SurfaceInput.Scalar(alpha, new ValueOrigin(factorName + ".a", factor!.Location));
@@ -532,7 +544,11 @@ namespace MaterialConverter.Interpretation.Gltf
 
         // ---- values, textures and their origins ----
 
-        /// <summary>factor [x texture.channel] for a scalar channel; <paramref name="fallback"/> is glTF's default factor.</summary>
+        /// <summary>
+        /// factor [x texture.channel] for a scalar channel; <paramref name="fallback"/> is glTF's default factor. The factor stays
+        /// beside the texture even when it is 1 (which adds no node), so a texture that cannot be found leaves the factor it
+        /// multiplies, not Octane's default: every glTF texture scales its factor (§3.9.2: "the factor ... multiplied by the texture").
+        /// </summary>
         private static SurfaceInput ScalarInput(SourceMaterial m, SurfaceDescription s, string factorName, float fallback, SourceTexture? map, TextureChannel channel)
             => ScalarInputFrom(Factor(m, s, factorName, fallback, 0, 1), map, channel, m.Find(factorName), factorName, m, s);
 
@@ -543,7 +559,7 @@ namespace MaterialConverter.Interpretation.Gltf
             var texture = TextureOf(map, ColorSpace.Linear, channel, s);
             var name = map.Slot + "." + channel.ToString().Substring(0, 1).ToLowerInvariant();
             var mapOrigin = new ValueOrigin(property != null ? factorName + " x " + name : name, map.Location);
-            return factor == 1 ? SurfaceInput.FromTexture(texture, mapOrigin) : SurfaceInput.Product(new[] { factor }, texture, mapOrigin);
+            return SurfaceInput.Product(new[] { factor }, texture, mapOrigin);
         }
 
         /// <summary>factor.rgb [x texture.rgb]; null when the factor is white and there is no map and <paramref name="nullWhenDefault"/>.</summary>
@@ -556,12 +572,10 @@ namespace MaterialConverter.Interpretation.Gltf
                 if (white && nullWhenDefault) return null;
                 return SurfaceInput.Color(factor[0], factor[1], factor[2], property != null ? Origin(property) : new ValueOrigin(factorName + " (default)", m.Location));
             }
-            return Product(white ? null : new[] { factor[0], factor[1], factor[2] }, TextureOf(map, space, TextureChannel.Default, s),
+            return SurfaceInput.Product(new[] { factor[0], factor[1], factor[2] }, TextureOf(map, space, TextureChannel.Default, s),
                 new ValueOrigin(property == null ? map.Slot : factorName + " x " + map.Slot, map.Location));
         }
 
-        private static SurfaceInput Product(float[]? constant, TextureReference texture, ValueOrigin origin)
-            => constant == null ? SurfaceInput.FromTexture(texture, origin) : SurfaceInput.Product(constant, texture, origin);
 
         /// <summary>
         /// SourceTexture -> TextureReference: the file, the channel the specification assigns, texCoord (UV set), KHR_texture_transform

@@ -34,6 +34,7 @@ namespace MaterialConverter.Octane.Building
         public OctaneNode Target => m_Node;
         public TextureNodes Textures => m_Textures;
         public OctaneFeatures Features => m_Features;
+        public DiagnosticBag Diagnostics => m_Diagnostics;
 
         /// <summary>Whether the target version has the pin <paramref name="pin"/> on this node's type.</summary>
         public bool Has(string pin) => m_Features.HasPin(m_Node.Type, pin);
@@ -70,13 +71,76 @@ namespace MaterialConverter.Octane.Building
             Link(pin, image, constant, true);
         }
 
-        /// <summary>A float texture pin (metallic, roughness, opacity, ...).</summary>
+        /// <summary>A float texture pin (metallic, roughness, opacity, ...); an affine input goes through <see cref="Affine"/>.</summary>
         public void Scalar(string pin, SurfaceInput? input, string channel)
         {
             if (input == null) return;
+            if (input.IsAffine)
+            {
+                Affine(pin, input, channel);
+                return;
+            }
             var image = input.Texture != null ? m_Textures.Scalar(input.Texture, input.Origin, channel) : null;
             var constant = input.Constant == null ? null : ClampAll(pin, new[] { input.ScalarOr(0) }, input.Origin);
             Link(pin, image, constant, false);
+        }
+
+        /// <summary>
+        /// offset + scale x map, exactly: 1 - map is the image's own invert; otherwise a Range node (2021.1) maps the map's 0..1
+        /// onto offset..offset + scale; before 2021.1 Multiply and Add (over an Invert texture when the scale is negative:
+        /// a + b t = (a + b) + |b| (1 - t)) compute the same. A missing map leaves offset + scale, the value at a white texel,
+        /// as every factor is left when its map is missing.
+        /// </summary>
+        private void Affine(string pin, SurfaceInput input, string channel)
+        {
+            var scale = input.ScalarOr(1);
+            var offset = input.Offset;
+            var texture = input.Texture!;
+            if (offset == 1 && scale == -1)
+            {
+                var inverted = texture.With(texture.ColorSpace, texture.Channel);
+                inverted.Invert = !texture.Invert;
+                Link(pin, m_Textures.Scalar(inverted, input.Origin, channel), null, false);
+                return;
+            }
+            var image = m_Textures.Scalar(texture, input.Origin, channel);
+            if (image == null)
+            {
+                m_Node.SetPin(pin, OctaneValueNodes.Grayscale(ClampAll(pin, new[] { offset + scale }, input.Origin)[0]));
+                return;
+            }
+            var low = ClampAll(pin, new[] { offset }, input.Origin)[0];
+            var high = ClampAll(pin, new[] { offset + scale }, input.Origin)[0];
+            if (m_Features.HasNode(OctaneNodeTypes.Range))
+            {
+                var range = new OctaneNode(OctaneNodeTypes.Range, m_Node.Name + " " + pin + " remap");
+                range.Connect("input", image);
+                range.SetPin("outputMin", OctaneValueNodes.Grayscale(low));
+                range.SetPin("outputMax", OctaneValueNodes.Grayscale(high));
+                m_Graph.Add(range);
+                m_Node.Connect(pin, range);
+                return;
+            }
+            var source = image;
+            if (high < low)
+            {
+                var invert = new OctaneNode(OctaneNodeTypes.Invert, m_Node.Name + " " + pin + " (1 - map)");
+                invert.Connect("texture", image);
+                m_Graph.Add(invert);
+                source = invert;
+            }
+            var multiply = new OctaneNode(OctaneNodeTypes.Multiply, m_Node.Name + " " + pin + " scale");
+            multiply.Connect("texture1", source);
+            multiply.SetPin("texture2", OctaneValueNodes.Grayscale(Math.Abs(high - low)));
+            m_Graph.Add(multiply);
+            var add = new OctaneNode(OctaneNodeTypes.Add, m_Node.Name + " " + pin + " remap");
+            add.Connect("texture1", multiply);
+            add.SetPin("texture2", OctaneValueNodes.Grayscale(Math.Min(low, high)));
+            m_Graph.Add(add);
+            m_Node.Connect(pin, add);
+            m_Features.Substituted(Severity.Info, input.Origin.Location, "Range texture (it came with 2021.1)",
+                "wrote the " + channel + " remap " + OctaneText.Format(low) + ".." + OctaneText.Format(high) + " with "
+                + (high < low ? "Invert, " : "") + "Multiply and Add nodes, which compute the same");
         }
 
         /// <summary>

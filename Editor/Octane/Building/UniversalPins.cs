@@ -7,7 +7,8 @@ namespace MaterialConverter.Octane.Building
 {
     /// <summary>
     /// SurfaceDescription -> Universal material (130) pins (octane-reference.md §3, §5). Universal has no specular colour,
-    /// no coat colour separate from coat weight, and no subsurface pins: those are reported, not guessed.
+    /// no coat colour separate from coat weight, and no subsurface pins: those are reported, not guessed. Transmission colour
+    /// at a depth becomes an Absorption medium on <c>medium</c> (<see cref="AbsorptionMedium"/>).
     /// </summary>
     internal static class UniversalPins
     {
@@ -58,9 +59,20 @@ namespace MaterialConverter.Octane.Building
             else if (transmission > 0 || s.TransmissionWeight?.Texture != null)
             {
                 pins.Enum("transmissionType", s.ThinWalled ? k_TransmissionThinWall : k_TransmissionSpecular);
-                pins.Color("transmission", Weighted(s.TransmissionColor, s.TransmissionWeight!), "transmission");
-                pins.NoPin("transmission depth", s.TransmissionDepth, k_Target,
-                    "dropped; Universal tints transmission at the surface, and volume absorption needs an Absorption medium node");
+                if (AbsorptionMedium.Applies(s))
+                {
+                    // The colour is reached at the depth inside the volume (Beer's law), not at the surface: the medium carries it.
+                    pins.Color("transmission", s.TransmissionWeight, "transmission");
+                    pins.Node("medium", AbsorptionMedium.Build(pins, s));
+                }
+                else
+                {
+                    pins.Color("transmission", Weighted(s.TransmissionColor, s.TransmissionWeight!), "transmission");
+                    if (AbsorptionMedium.Absorbs(s))
+                        pins.NoPin("transmission depth", s.TransmissionDepth, k_Target, s.ThinWalled
+                            ? "dropped; a thin-walled surface has no inside to absorb in, so the colour tints the surface"
+                            : "dropped; an Absorption medium takes a constant colour and depth, so the textured one tints the surface");
+                }
             }
             SharedPins.Dispersion(pins, s, "index4");
 

@@ -1,6 +1,6 @@
 // Generated file, do not edit: written by Tools~/generate-catalogue.py from
 // ../shared/reference/octane-nodes.json (relative to the package root; sha256 9225e2eead137faf)
-// and Tools~/octane-versions.json (sha256 9075e38830b8e8bc).
+// and Tools~/octane-versions.json (sha256 235a318b2fd7b98b).
 // To change it, change the JSON files or the generator and run `python3 Tools~/generate-catalogue.py`.
 // OctaneNodeCatalogueTests checks every entry against both files.
 using System;
@@ -53,6 +53,7 @@ namespace MaterialConverter.Octane.Catalogue
                 CreateTexChannelInvert(),
                 CreateTexFalloff(),
                 CreateTexCompare(),
+                CreateTexRange(),
 
                 // Transforms and projections
                 CreateTransformValue(),
@@ -68,6 +69,9 @@ namespace MaterialConverter.Octane.Catalogue
                 // Emission
                 CreateEmisTexture(),
                 CreateEmisBlackbody(),
+
+                // Media
+                CreateMedAbsorption(),
 
                 // Colour management
                 CreateOcioColorSpace(),
@@ -727,6 +731,25 @@ namespace MaterialConverter.Octane.Catalogue
             },
             Array.Empty<OctaneAttributeDefinition>());
 
+        /// <summary>334 Range (NT_TEX_RANGE).</summary>
+        private static OctaneNodeDefinition CreateTexRange() => new OctaneNodeDefinition(
+            334, "Range", "NT_TEX_RANGE", OctanePinType.Texture,
+            new[]
+            {
+                new OctanePinDefinition("input", 82, OctanePinType.Texture, OctaneValueKind.Link),
+                new OctanePinDefinition("interpolationType", 661, OctanePinType.Enum, OctaneValueKind.Enum, defaultText: "0", enumValues: InterpolationTypeValues(), defaultNodeType: 57),
+                new OctanePinDefinition("inputMin", 662, OctanePinType.Texture, OctaneValueKind.Float, defaultText: "0", defaultNodeType: 31),
+                new OctanePinDefinition("inputMax", 663, OctanePinType.Texture, OctaneValueKind.Float, defaultText: "1", defaultNodeType: 31),
+                new OctanePinDefinition("outputMin", 664, OctanePinType.Texture, OctaneValueKind.Float, defaultText: "0", defaultNodeType: 31),
+                new OctanePinDefinition("outputMax", 665, OctanePinType.Texture, OctaneValueKind.Float, defaultText: "1", defaultNodeType: 31),
+                new OctanePinDefinition("interpolationSteps", 666, OctanePinType.Int, OctaneValueKind.Int, defaultText: "8", min: 1.0, max: 2147483647.0, defaultNodeType: 9),
+                new OctanePinDefinition("clamp", 628, OctanePinType.Bool, OctaneValueKind.Bool, defaultText: "1", defaultNodeType: 11),
+            },
+            new[]
+            {
+                new OctaneAttributeDefinition("compatibilityVersion", 438, OctaneAttributeType.Int, "14000013"),
+            }, minVersion: 11000000);
+
         /// <summary>67 Transform value (NT_TRANSFORM_VALUE).</summary>
         private static OctaneNodeDefinition CreateTransformValue() => new OctaneNodeDefinition(
             67, "Transform value", "NT_TRANSFORM_VALUE", OctanePinType.Transform,
@@ -871,6 +894,29 @@ namespace MaterialConverter.Octane.Catalogue
                 new OctanePinDefinition("orientation", 126, OctanePinType.Float, OctaneValueKind.Float3, defaultText: "0 0 0", endVersion: 1210000, defaultNodeType: 6),
             },
             Array.Empty<OctaneAttributeDefinition>());
+
+        /// <summary>58 Absorption (NT_MED_ABSORPTION).</summary>
+        private static OctaneNodeDefinition CreateMedAbsorption() => new OctaneNodeDefinition(
+            58, "Absorption", "NT_MED_ABSORPTION", OctanePinType.Medium,
+            new[]
+            {
+                new OctanePinDefinition("scale", 209, OctanePinType.Float, OctaneValueKind.Float, defaultText: "100", min: 0.0001, max: 10000.0, defaultNodeType: 6),
+                new OctanePinDefinition("rayMarchStepPercent", 1034, OctanePinType.Float, OctaneValueKind.Float, defaultText: "1", min: 0.0001, max: 10000.0, minVersion: 14000000, defaultNodeType: 6),
+                new OctanePinDefinition("shadowRayMarchStepPercent", 1035, OctanePinType.Float, OctaneValueKind.Float, defaultText: "1", min: 0.0001, max: 10000.0, minVersion: 14000000, defaultNodeType: 6),
+                new OctanePinDefinition("useRayStepLengthForShadowRays", 515, OctanePinType.Bool, OctaneValueKind.Bool, defaultText: "1", minVersion: 8000005, defaultNodeType: 11),
+                new OctanePinDefinition("displacement", 34, OctanePinType.Texture, OctaneValueKind.Link, minVersion: 7000000),
+                new OctanePinDefinition("volumePadding", 1055, OctanePinType.Float, OctaneValueKind.Float, defaultText: "0", min: 0.0, max: 10000.0, minVersion: 14000000, defaultNodeType: 6),
+                new OctanePinDefinition("absorption", 1, OctanePinType.Texture, OctaneValueKind.Rgb, defaultText: "0.5 0.5 0.5", min: 0.0, max: 1.0, defaultNodeType: 33),
+                new OctanePinDefinition("invertAbsorption", 302, OctanePinType.Bool, OctaneValueKind.Bool, defaultText: "1", minVersion: 3000005, defaultNodeType: 11),
+                new OctanePinDefinition("lockStepLength", 500, OctanePinType.Bool, OctaneValueKind.Bool, defaultText: "1", minVersion: 7000000, endVersion: 8000005, defaultNodeType: 11),
+                new OctanePinDefinition("rayMarchStepLength", 274, OctanePinType.Float, OctaneValueKind.Float, defaultText: "4", min: 1e-05, max: 1000000.0, minVersion: 3030001, endVersion: 14000000, defaultNodeType: 6),
+                new OctanePinDefinition("shadowRayMarchStepLength", 496, OctanePinType.Float, OctaneValueKind.Float, defaultText: "4", min: 1e-05, max: 1000000.0, minVersion: 7000000, endVersion: 14000000, defaultNodeType: 6),
+            },
+            new[]
+            {
+                new OctaneAttributeDefinition("compatibilityVersion", 438, OctaneAttributeType.Int, "14000013"),
+                new OctaneAttributeDefinition("volumeUsePercentageStep", 482, OctaneAttributeType.Bool, "1"),
+            });
 
         /// <summary>163 OCIO color space (NT_OCIO_COLOR_SPACE).</summary>
         private static OctaneNodeDefinition CreateOcioColorSpace() => new OctaneNodeDefinition(
@@ -1076,6 +1122,16 @@ namespace MaterialConverter.Octane.Catalogue
             new OctaneEnumValue(3, "Not equal (A != B)"),
             new OctaneEnumValue(4, "Less or equal (A <= B)"),
             new OctaneEnumValue(5, "Greater or equal (A >= B)", 11000004),
+        };
+
+        /// <summary>Enum items of 334.interpolationType (node type.pin name).</summary>
+        private static OctaneEnumValue[] InterpolationTypeValues() => new[]
+        {
+            new OctaneEnumValue(0, "Linear"),
+            new OctaneEnumValue(2, "Smoothstep"),
+            new OctaneEnumValue(3, "Smootherstep"),
+            new OctaneEnumValue(1, "Steps"),
+            new OctaneEnumValue(4, "Posterize"),
         };
 
         /// <summary>Enum items of 27.rotationOrder (node type.pin name).</summary>

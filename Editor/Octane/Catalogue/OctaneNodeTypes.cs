@@ -74,6 +74,8 @@ namespace MaterialConverter.Octane.Catalogue
         public const int ChannelInverter = 174;
         /// <summary>Falloff map (NT_TEX_FALLOFF).</summary>
         public const int Falloff = 50;
+        /// <summary>Range (NT_TEX_RANGE): maps input from [inputMin, inputMax] onto [outputMin, outputMax] (2021.1).</summary>
+        public const int Range = 334;
 
         // Transforms and projections
         /// <summary>Transform value (NT_TRANSFORM_VALUE).</summary>
@@ -98,6 +100,10 @@ namespace MaterialConverter.Octane.Catalogue
         public const int TextureEmission = 54;
         /// <summary>Black body emission (NT_EMIS_BLACKBODY).</summary>
         public const int BlackBody = 53;
+
+        // Media
+        /// <summary>Absorption medium (NT_MED_ABSORPTION): absorption colour x density per unit length, no scattering.</summary>
+        public const int Absorption = 58;
 
         // Colour management
         /// <summary>OCIO color space (NT_OCIO_COLOR_SPACE).</summary>

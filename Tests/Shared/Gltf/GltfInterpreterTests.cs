@@ -52,7 +52,7 @@ namespace MaterialConverter.Tests.Gltf
             Assert.That(s.Metalness!.Texture!.Channel, Is.EqualTo(TextureChannel.Blue));
             Assert.That(s.Metalness.Constant, Is.EqualTo(new[] { 0.5f }));
             Assert.That(s.SpecularRoughness!.Texture!.Channel, Is.EqualTo(TextureChannel.Green));
-            Assert.That(s.SpecularRoughness.Constant, Is.Null, "factor 1 leaves the map alone");
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { 1f }), "factor 1 stays beside the map (it adds no node), so a missing map leaves it");
             Assert.That(s.Metalness.Texture.ColorSpace, Is.EqualTo(ColorSpace.Linear));
 
             var material = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material;
@@ -128,7 +128,7 @@ namespace MaterialConverter.Tests.Gltf
             var s = Interpret("{\"alphaMode\":\"MASK\",\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}");
 
             Assert.That(s.Opacity!.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
-            Assert.That(s.Opacity.Constant, Is.Null);
+            Assert.That(s.Opacity.Constant, Is.EqualTo(new[] { 1f }), "the alpha factor stays beside the map, so a missing map leaves it");
             Assert.That(s.OpacityCutoff, Is.EqualTo(0.5f));
         }
 
@@ -395,9 +395,28 @@ namespace MaterialConverter.Tests.Gltf
 
             Assert.That(GltfTestSupport.FileOf(s.BaseColor), Is.EqualTo("t0.png"));
             Assert.That(s.SpecularRoughness!.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
-            Assert.That(s.SpecularRoughness.Texture.Invert, Is.True);
+            Assert.That(s.SpecularRoughness.Offset, Is.EqualTo(1f), "roughness = 1 - glossinessFactor x a");
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { -1f }));
             Assert.That(s.Metalness!.Constant, Is.EqualTo(new[] { 0f }));
             Assert.That(GltfTestSupport.Single(s.Diagnostics, GltfInterpretationCodes.SpecularGlossiness).Severity, Is.EqualTo(Severity.Approximated));
+            var roughness = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material.FindPin("roughness")!.Target!;
+            Assert.That(roughness.Type, Is.EqualTo(OctaneNodeTypes.AlphaImage), "1 - a is the image's own invert");
+            Assert.That(roughness.FindPin("invert")!.Inline!.Attributes[0].Text, Is.EqualTo("1"));
+        }
+
+        [Test]
+        public void GivenAGlossinessFactorWithItsMap_WhenBuilt_ThenRoughnessIsOneMinusFactorTimesAlphaExactly()
+        {
+            var s = Interpret("{\"extensions\":{\"KHR_materials_pbrSpecularGlossiness\":{\"glossinessFactor\":0.5,\"specularGlossinessTexture\":{\"index\":1}}}}");
+
+            Assert.That(s.SpecularRoughness!.Offset, Is.EqualTo(1f));
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { -0.5f }));
+            StringAssert.DoesNotContain("glossinessFactor 0.5 is not applied", GltfTestSupport.Single(s.Diagnostics, GltfInterpretationCodes.SpecularGlossiness).Message);
+            var range = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material.FindPin("roughness")!.Target!;
+            Assert.That(range.Type, Is.EqualTo(OctaneNodeTypes.Range));
+            Assert.That(range.FindPin("outputMin")!.Inline!.Attributes[0].Text, Is.EqualTo("1"), "a = 0: roughness 1");
+            Assert.That(range.FindPin("outputMax")!.Inline!.Attributes[0].Text, Is.EqualTo("0.5"), "a = 1: roughness 1 - 0.5");
+            Assert.That(range.FindPin("input")!.Target!.Type, Is.EqualTo(OctaneNodeTypes.AlphaImage));
         }
 
         [Test]

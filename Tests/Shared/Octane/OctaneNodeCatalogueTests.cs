@@ -25,15 +25,16 @@ namespace MaterialConverter.Tests.Octane
             130, 277, 16, 17, 18, 120, 19, 159,
             33, 31, 6, 9, 11, 57, 84,
             34, 35, 36, 131,
-            39, 38, 106, 108, 46, 41, 51, 171, 174, 50, 107,
+            39, 38, 106, 108, 46, 41, 51, 171, 174, 50, 107, 334,
             67, 66, 27, 465, 78,
             80, 97,
             54, 53,
+            58,
             163,
             30005, 30007,
         };
 
-        private const int RequiredTypeCount = 42;
+        private const int RequiredTypeCount = 44;
 
         private static readonly Dictionary<string, OctaneValueKind> s_ValueKinds = new Dictionary<string, OctaneValueKind>
         {

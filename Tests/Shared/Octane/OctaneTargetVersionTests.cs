@@ -36,6 +36,8 @@ namespace MaterialConverter.Tests.Octane
             {
                 BaseColor = SurfaceInput.FromTexture(clampMirror, s_Origin),
                 SpecularRoughness = SurfaceInput.FromTexture(packed, s_Origin),
+                // An HDRP-style remap read backwards (0.8 at black, 0.2 at white): Range from 2021.1, Invert, Multiply and Add before.
+                Metalness = SurfaceInput.Affine(0.8f, -0.6f, new TextureReference("/t/mask.png", ColorSpace.Linear, TextureChannel.Red), s_Origin),
                 SpecularIor = SurfaceInput.Scalar(1.5f, s_Origin),
                 TransmissionDispersionAbbe = SurfaceInput.Scalar(64, s_Origin),
                 Opacity = SurfaceInput.FromTexture(new TextureReference("/t/alpha.png", ColorSpace.Linear, TextureChannel.Alpha), s_Origin),
@@ -224,11 +226,20 @@ namespace MaterialConverter.Tests.Octane
             Assert.That(EnumValue(material, "transmissionType"), Is.EqualTo("1"), "Diffuse for Thin wall (diffuse)");
             Assert.That(material.FindAttribute("compatibilityVersion"), Is.Null);
 
-            foreach (var missing in new[] { "Standard surface", "GGX (energy preserving)", "Channel picker", "Comparison operation", "border mode per axis", "bump height", "Abbe-number dispersion", "'Thin wall (diffuse)'" })
+            var remap = material.FindPin("metallic")!.Target!;
+            Assert.That(remap.Type, Is.EqualTo(OctaneNodeTypes.Add), "no Range before 2021.1");
+            Assert.That(float.Parse(remap.FindPin("texture2")!.Inline!.FindAttribute("value")!.Text, System.Globalization.CultureInfo.InvariantCulture), Is.EqualTo(0.2f).Within(1e-6f));
+            var scaled = remap.FindPin("texture1")!.Target!;
+            Assert.That(scaled.Type, Is.EqualTo(OctaneNodeTypes.Multiply));
+            Assert.That(float.Parse(scaled.FindPin("texture2")!.Inline!.FindAttribute("value")!.Text, System.Globalization.CultureInfo.InvariantCulture), Is.EqualTo(0.6f).Within(1e-6f));
+            Assert.That(scaled.FindPin("texture1")!.Target!.Type, Is.EqualTo(OctaneNodeTypes.Invert), "0.8 - 0.6 t = 0.2 + 0.6 (1 - t)");
+
+            foreach (var missing in new[] { "Standard surface", "GGX (energy preserving)", "Channel picker", "Comparison operation", "border mode per axis", "bump height", "Abbe-number dispersion", "'Thin wall (diffuse)'", "Range texture" })
                 Assert.That(substitutions.Count(d => d.Message.Contains(missing)), Is.EqualTo(1), missing + " should be reported once:\n" + string.Join("\n", substitutions));
             Assert.That(Codes(result.Diagnostics, OctaneBuildCodes.NormalGreenFlipped).Single().Action, Does.Contain("no Channel inverter"));
             Assert.That(substitutions.Single(d => d.Message.Contains("Comparison")).Severity, Is.EqualTo(Severity.Info), "an exact equivalent");
             Assert.That(substitutions.Single(d => d.Message.Contains("GGX")).Severity, Is.EqualTo(Severity.Approximated));
+            Assert.That(substitutions.Single(d => d.Message.Contains("Range texture")).Severity, Is.EqualTo(Severity.Info), "an exact equivalent");
         }
 
         [Test]
@@ -398,7 +409,10 @@ namespace MaterialConverter.Tests.Octane
             var documents = new List<OctaneDocument>();
             foreach (var version in OctaneVersion.All)
             foreach (var target in new[] { OctaneTarget.Universal, OctaneTarget.StandardSurface })
+            {
                 documents.Add(OctaneGraphBuilder.Build(Rich(), target, version).Document);
+                documents.Add(OctaneGraphBuilder.Build(AbsorptionMediumTests.Glass(), target, version).Document);
+            }
             documents.AddRange(Corpus2020().SelectMany(f => f.Materials).Select(m => m.Build.Document));
 
             var unchecked_ = new SortedSet<string>(StringComparer.Ordinal);
