@@ -25,8 +25,10 @@ namespace MaterialConverter.Octane.Building
             // Thin-walled subsurface without specular transmission is diffuse transmission (OpenPBR thin-walled subsurface):
             // Universal's "Thin wall (diffuse)" transmission type, which Octane recommends for leaves.
             var diffuseTransmission = s.ThinWalled && s.SubsurfaceWeight != null && s.TransmissionWeight == null;
-            var transmission = diffuseTransmission ? s.SubsurfaceWeight!.ScalarOr(0) : s.TransmissionWeight?.ScalarOr(0) ?? 0;
-            pins.Color("albedo", Albedo(s, transmission, diffuseTransmission ? s.SubsurfaceWeight : s.TransmissionWeight), "base colour");
+            var transmissionInput = diffuseTransmission ? s.SubsurfaceWeight : s.TransmissionWeight;
+            var transmission = transmissionInput?.ScalarOr(0) ?? 0;
+            // A mapped weight varies per texel, so its factor alone would darken the opaque texels too: the albedo stays as given.
+            pins.Color("albedo", Albedo(s, transmissionInput?.Texture != null ? 0 : transmission, transmissionInput), "base colour");
             pins.Scalar("metallic", s.Metalness, "metalness");
             pins.Scalar("specular", s.SpecularWeight, "specular weight");
             if (s.SpecularColor != null && !IsWhite(s.SpecularColor))

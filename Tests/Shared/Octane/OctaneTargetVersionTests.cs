@@ -37,7 +37,7 @@ namespace MaterialConverter.Tests.Octane
                 BaseColor = SurfaceInput.FromTexture(clampMirror, s_Origin),
                 SpecularRoughness = SurfaceInput.FromTexture(packed, s_Origin),
                 // An HDRP-style remap read backwards (0.8 at black, 0.2 at white): Range from 2021.1, Invert, Multiply and Add before.
-                Metalness = SurfaceInput.Affine(0.8f, -0.6f, new TextureReference("/t/mask.png", ColorSpace.Linear, TextureChannel.Red), s_Origin),
+                Metalness = SurfaceInput.Affine(0.8f, -0.6f, new TextureReference("/t/mask.png", ColorSpace.Linear), s_Origin),
                 SpecularIor = SurfaceInput.Scalar(1.5f, s_Origin),
                 TransmissionDispersionAbbe = SurfaceInput.Scalar(64, s_Origin),
                 Opacity = SurfaceInput.FromTexture(new TextureReference("/t/alpha.png", ColorSpace.Linear, TextureChannel.Alpha), s_Origin),
