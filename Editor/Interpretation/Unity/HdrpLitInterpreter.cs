@@ -60,14 +60,7 @@ namespace MaterialConverter.Interpretation.Unity
             if (metalMin == metalMax)
                 s.Metalness = SurfaceInput.Scalar(ValueMath.Clamp01(metalMin), new ValueOrigin("_MetallicRemapMin = _MetallicRemapMax (the map cannot change it)", i.FloatProperty("_MetallicRemapMax")?.Location ?? mask.Location));
             else
-            {
-                var metal = i.Texture(mask, ColorSpace.Linear, TextureChannel.Red, k_Main);
-                s.Metalness = metalMax == 1 && metalMin == 0 ? SurfaceInput.FromTexture(metal, new ValueOrigin("_MaskMap.r", mask.Location))
-                    : SurfaceInput.Product(new[] { metalMax }, metal, new ValueOrigin("_MetallicRemapMax x _MaskMap.r", mask.Location));
-            }
-            if (metalMin != 0 && metalMin != metalMax)
-                s.Diagnostics.Add(Severity.Approximated, UnityInterpretationCodes.RemapApproximated, i.FloatProperty("_MetallicRemapMin")!.Location,
-                    "Metallic is remapped to " + UnityInputs.F(metalMin) + ".." + UnityInputs.F(metalMax) + " from _MaskMap.r; no node adds the offset.", "metallic = _MetallicRemapMax x _MaskMap.r");
+                s.Metalness = i.Remapped(mask, TextureChannel.Red, metalMin, metalMax, "_MetallicRemapMin", "_MetallicRemapMax", k_Main);
             s.SpecularRoughness = i.Roughness(mask, TextureChannel.Alpha, i.Float("_SmoothnessRemapMin", 0), i.Float("_SmoothnessRemapMax", 1), "_SmoothnessRemapMax", 0, "_Smoothness", k_Main);
             i.OcclusionLost(mask, "_AORemapMax", "_MaskMap green channel");
             var leftover = i.Bound("_OcclusionMap");

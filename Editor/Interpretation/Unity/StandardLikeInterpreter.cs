@@ -59,7 +59,8 @@ namespace MaterialConverter.Interpretation.Unity
             var scaleName = urp ? "_Smoothness" : map != null || albedoAlpha ? "_GlossMapScale" : "_Glossiness";
             if (map != null)
             {
-                s.Metalness = SurfaceInput.FromTexture(i.Texture(map, ColorSpace.Linear, TextureChannel.Red, main), new ValueOrigin(map.Name + ".r", map.Location));
+                // The map replaces _Metallic; a missing file is Unity's "white" default texture, so metallic 1.
+                s.Metalness = SurfaceInput.Product(new[] { 1f }, i.Texture(map, ColorSpace.Linear, TextureChannel.Red, main), new ValueOrigin(map.Name + ".r", map.Location));
             }
             else
             {

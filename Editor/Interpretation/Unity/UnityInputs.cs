@@ -155,8 +155,10 @@ namespace MaterialConverter.Interpretation.Unity
         }
 
         /// <summary>
-        /// roughness = 1 - smoothness. From a map's channel times <paramref name="scale"/> (HDRP: lerp(min, max, channel)): an
-        /// inverted map is exact for scale 1 (min 0, max 1); other scales are approximated by the inverted map and reported.
+        /// roughness = 1 - smoothness. From a map's channel: smoothness = lerp(min, max, channel) (Standard and URP: min 0, max the
+        /// scale; HDRP: _SmoothnessRemapMin/Max), so roughness = (1 - min) + (min - max) x channel, written exactly as an affine
+        /// input (texture math nodes; the image's own invert when it is 1 - channel). A map whose file is missing leaves the value at
+        /// a white texel, as Unity's "white" default texture gives.
         /// </summary>
         public SurfaceInput Roughness(UnityTextureProperty? map, TextureChannel channel, float min, float max, string scaleName, float constantSmoothness, string constantName, string? tilingFrom)
         {
@@ -170,14 +172,24 @@ namespace MaterialConverter.Interpretation.Unity
             if (min == max)
                 return SurfaceInput.Scalar(ValueMath.Clamp01(1 - min), new ValueOrigin("1 - " + scaleName + " " + F(min) + " (the map cannot change it)", FloatProperty(scaleName)?.Location ?? at));
             var texture = Texture(map, ColorSpace.Linear, channel, tilingFrom);
-            texture.Invert = true;
-            var origin = new ValueOrigin("1 - " + channelName + (max != 1 || min != 0 ? " x " + scaleName : ""), at);
-            if (min != 0 || max != 1)
-                Diagnostics.Add(Severity.Approximated, UnityInterpretationCodes.RemapApproximated, FloatProperty(scaleName)?.Location ?? at,
-                    "Smoothness is " + (min == 0 ? scaleName + " " + F(max) + " x " + channelName : "remapped to " + F(min) + ".." + F(max) + " from " + channelName)
-                    + "; roughness 1 - smoothness of a scaled map needs an offset no node adds.",
-                    "used 1 - " + channelName + " (off by at most " + F(Math.Max(Math.Abs(1 - max), Math.Abs(min))) + ")");
-            return SurfaceInput.FromTexture(texture, origin);
+            var smoothness = min == 0 && max == 1 ? channelName
+                : min == 0 ? scaleName + " " + F(max) + " x " + channelName
+                : "lerp(" + F(min) + ", " + F(max) + ", " + channelName + ")";
+            return SurfaceInput.Affine(1 - min, min - max, texture, new ValueOrigin("1 - " + smoothness, FloatProperty(scaleName)?.Location ?? at),
+                min == 0 && max == 1 ? null : "exact: offset + scale x map with texture math nodes");
+        }
+
+        /// <summary>
+        /// lerp(min, max, channel) of a mask map (HDRP's metallic remap) as an affine input: exact, and a missing map leaves max
+        /// (Unity's white default texture).
+        /// </summary>
+        public SurfaceInput Remapped(UnityTextureProperty map, TextureChannel channel, float min, float max, string minName, string maxName, string? tilingFrom)
+        {
+            var texture = Texture(map, ColorSpace.Linear, channel, tilingFrom);
+            var channelName = map.Name + "." + channel.ToString().Substring(0, 1).ToLowerInvariant();
+            var exact = min == 0 && max == 1;
+            return SurfaceInput.Affine(min, max - min, texture, new ValueOrigin(exact ? channelName : "lerp(" + minName + ", " + maxName + ", " + channelName + ")",
+                FloatProperty(maxName)?.Location ?? map.Location), exact ? null : "exact: offset + scale x map with texture math nodes");
         }
 
         /// <summary>

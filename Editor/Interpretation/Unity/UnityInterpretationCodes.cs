@@ -10,8 +10,7 @@ namespace MaterialConverter.Interpretation.Unity
         public const string UnknownShader = "UMAT102";
         /// <summary>A property or texture of an unknown shader matched no common name; it was not used.</summary>
         public const string GuessUnused = "UMAT103";
-        /// <summary>Roughness = 1 - scale x smoothness map (or a smoothness / metallic remap) cannot be expressed exactly by nodes.</summary>
-        public const string RemapApproximated = "UMAT104";
+        // UMAT104 (a smoothness scale or remap approximated) is retired: scales and remaps are written exactly with texture math nodes.
         /// <summary>The specular workflow (specular colour instead of metallic) was converted to metallic-roughness.</summary>
         public const string SpecularWorkflow = "UMAT105";
         /// <summary>A map's own tiling and offset are ignored by the shader, which tiles every main map by the base map's.</summary>

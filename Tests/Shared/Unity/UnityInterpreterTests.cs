@@ -89,19 +89,25 @@ namespace MaterialConverter.Tests.Unity
             var s = new SnapshotBuilder(Standard).F("_Metallic", 0.3).F("_GlossMapScale", 1).T("_MetallicGlossMap", "mg.png").K("_METALLICGLOSSMAP").Interpret();
 
             Assert.That(s.Metalness!.Texture!.Channel, Is.EqualTo(TextureChannel.Red));
-            Assert.That(s.Metalness.Constant, Is.Null, "_Metallic is ignored once the map is used");
+            Assert.That(s.Metalness.Constant, Is.EqualTo(new[] { 1f }), "_Metallic is ignored once the map is used; a missing map is Unity's white default");
             Assert.That(s.SpecularRoughness!.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
-            Assert.That(s.SpecularRoughness.Texture.Invert, Is.True);
+            Assert.That(s.SpecularRoughness.Offset, Is.EqualTo(1f), "roughness = 1 - a");
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { -1f }));
             Assert.That(File(s.SpecularRoughness), Is.EqualTo("mg.png"));
         }
 
         [Test]
-        public void Standard_GlossMapScale_BelowOneIsApproximatedAndZeroIsExactlyFullyRough()
+        public void Standard_GlossMapScale_BelowOneIsExactlyOneMinusScaleTimesAlphaAndZeroIsFullyRough()
         {
             var half = new SnapshotBuilder(Standard).F("_GlossMapScale", 0.5).T("_MetallicGlossMap", "mg.png").K("_METALLICGLOSSMAP").Interpret();
             var zero = new SnapshotBuilder(Standard).F("_GlossMapScale", 0).T("_MetallicGlossMap", "mg.png").K("_METALLICGLOSSMAP").Interpret();
 
-            Assert.That(One(half, UnityInterpretationCodes.RemapApproximated).Severity, Is.EqualTo(Severity.Approximated));
+            Assert.That(half.SpecularRoughness!.Offset, Is.EqualTo(1f));
+            Assert.That(half.SpecularRoughness.Constant, Is.EqualTo(new[] { -0.5f }), "roughness = 1 - 0.5 a");
+            Assert.That(half.SpecularRoughness.Note, Does.Contain("exact"), "the surface description says it is exact");
+            Assert.That(half.Diagnostics.Where(d => d.Code == "UMAT104"), Is.Empty, "no longer approximated");
+            var range = MaterialConverter.Octane.Building.OctaneGraphBuilder.Build(half, MaterialConverter.Model.Options.OctaneTarget.Universal).Material.FindPin("roughness")!.Target!;
+            Assert.That(range.Type, Is.EqualTo(MaterialConverter.Octane.Catalogue.OctaneNodeTypes.Range));
             Assert.That(zero.SpecularRoughness!.Constant, Is.EqualTo(new[] { 1f }));
             Assert.That(zero.SpecularRoughness.Texture, Is.Null);
         }
@@ -114,7 +120,7 @@ namespace MaterialConverter.Tests.Unity
 
             Assert.That(File(s.SpecularRoughness), Is.EqualTo("albedo.png"));
             Assert.That(s.SpecularRoughness!.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
-            Assert.That(s.SpecularRoughness.Texture.Invert, Is.True);
+            Assert.That(s.SpecularRoughness.Offset, Is.EqualTo(1f), "1 - a");
         }
 
         [Test]
@@ -255,7 +261,7 @@ namespace MaterialConverter.Tests.Unity
 
             Assert.That(s.Metalness!.Constant, Is.EqualTo(new[] { 0f }));
             Assert.That(File(s.SpecularRoughness), Is.EqualTo("sg.png"));
-            Assert.That(s.SpecularRoughness!.Texture!.Invert, Is.True);
+            Assert.That(s.SpecularRoughness!.Offset, Is.EqualTo(1f), "1 - a");
             Assert.That(One(s, UnityInterpretationCodes.SpecularWorkflow).Severity, Is.EqualTo(Severity.Approximated));
         }
 
@@ -297,7 +303,8 @@ namespace MaterialConverter.Tests.Unity
 
             Assert.That(s.Metalness!.Texture!.Channel, Is.EqualTo(TextureChannel.Red));
             Assert.That(File(s.SpecularRoughness), Is.EqualTo("m.png"));
-            One(s, UnityInterpretationCodes.RemapApproximated);
+            Assert.That(s.SpecularRoughness!.Offset, Is.EqualTo(1f));
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { -0.5f }), "1 - _Smoothness x a, exactly");
         }
 
         [TestCase(0, false)]
@@ -393,10 +400,16 @@ namespace MaterialConverter.Tests.Unity
             Assert.That(s.Metalness!.Texture!.Channel, Is.EqualTo(TextureChannel.Red));
             Assert.That(s.Metalness.Constant, Is.EqualTo(new[] { 0.5f }), "lerp(0, 0.5, R)");
             Assert.That(s.SpecularRoughness!.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
-            Assert.That(s.SpecularRoughness.Texture.Invert, Is.True);
+            Assert.That(s.SpecularRoughness.Offset, Is.EqualTo(1f));
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { -1f }));
             StringAssert.Contains("green", One(s, UnityInterpretationCodes.OcclusionLost).Message);
-            var remapped = new SnapshotBuilder(Hdrp).F("_SmoothnessRemapMin", 0.2).F("_SmoothnessRemapMax", 0.8).T("_MaskMap", "mask.png").K("_MASKMAP").Interpret();
-            One(remapped, UnityInterpretationCodes.RemapApproximated);
+            var remapped = new SnapshotBuilder(Hdrp).F("_SmoothnessRemapMin", 0.2).F("_SmoothnessRemapMax", 0.8).F("_MetallicRemapMin", 0.1).F("_MetallicRemapMax", 0.6)
+                .T("_MaskMap", "mask.png").K("_MASKMAP").Interpret();
+            Assert.That(remapped.SpecularRoughness!.Offset, Is.EqualTo(0.8f).Within(1e-6f), "1 - lerp(0.2, 0.8, a) = 0.8 - 0.6 a");
+            Assert.That(remapped.SpecularRoughness.Constant![0], Is.EqualTo(-0.6f).Within(1e-6f));
+            Assert.That(remapped.Metalness!.Offset, Is.EqualTo(0.1f).Within(1e-6f), "lerp(0.1, 0.6, r) = 0.1 + 0.5 r");
+            Assert.That(remapped.Metalness.Constant![0], Is.EqualTo(0.5f).Within(1e-6f));
+            Assert.That(remapped.Diagnostics.Where(d => d.Code == "UMAT104"), Is.Empty, "written exactly");
         }
 
         [Test]
