@@ -200,6 +200,7 @@ namespace MaterialConverter.Pipeline
             var o = new JObject();
             if (input.Constant != null) o["constant"] = new JArray(Array.ConvertAll(input.Constant, c => (object)c));
             if (input.Texture != null) o["texture"] = Texture(input.Texture);
+            if (input.Offset != 0) o["offset"] = input.Offset;
             if (input.DecalMask != null) o["decalMask"] = Texture(input.DecalMask);
             o["origin"] = input.Origin.ToString();
             if (input.Note != null) o["note"] = input.Note;

@@ -44,6 +44,9 @@ namespace MaterialConverter.Interpretation.Mtl
             if (!glass) Opacity(m, s, illum);
             Emission(m, s);
             Pbr(m, s);
+            // The PBR extension keeps Ni as the dielectric IOR whether or not the material has Phong highlights (Blender and
+            // tinyobjloader read it for every material).
+            if (source.Flavour == MaterialConverter.Readers.Mtl.MtlReader.PbrFlavour && s.SpecularIor == null && s.TransmissionWeight == null && !IorReported(s)) Ior(m, s, false);
             BumpAndNormal(m, s, exporter);
             Displacement(m, s);
             Lost(m, s, illum, exporter);
@@ -351,6 +354,13 @@ namespace MaterialConverter.Interpretation.Mtl
             return ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" ? TextureChannel.Luminance : TextureChannel.Alpha;
         }
 
+        private static bool IorReported(SurfaceDescription s)
+        {
+            foreach (var d in s.Diagnostics)
+                if (d.Code == MtlInterpretationCodes.IorIgnored) return true;
+            return false;
+        }
+
         private static SurfaceInput? Ior(MtlStatements m, SurfaceDescription s, bool glass)
         {
             var ni = m.Find("Ni");
@@ -388,11 +398,23 @@ namespace MaterialConverter.Interpretation.Mtl
         /// <summary>The PBR extension (exocortex, as tinyobjloader and Blender read it); maps replace their constants, as in Blender.</summary>
         private static void Pbr(MtlStatements m, SurfaceDescription s)
         {
+            // Ps is a weight (Ps 0.5) or a colour (Ps r g b, as Blender writes sheen tint): a colour is the sheen colour at weight 1.
             var ps = m.Find("Ps");
             var mapPs = m.FindTexture("map_Ps");
-            if (mapPs != null) s.SheenWeight = Replacing(mapPs, ColorSpace.Linear, ScalarOf(ps), s);
-            else if (ps != null && ps.Value.Scalar() > 0) s.SheenWeight = SurfaceInput.Scalar((float)ValueMath.Clamp01(ps.Value.Scalar()), Origin(ps));
-            if (s.SheenWeight != null) s.SheenColor = SurfaceInput.Color(1, 1, 1, s.SheenWeight.Origin);
+            var psColor = ps?.Value.Numbers != null && ps.Value.Numbers.Length >= 3 ? Color(ps) : null;
+            if (psColor != null)
+            {
+                var tint = new[] { ValueMath.Clamp01(psColor[0]), ValueMath.Clamp01(psColor[1]), ValueMath.Clamp01(psColor[2]) };
+                var color = SurfaceInput.Color(tint[0], tint[1], tint[2], Origin(ps!));
+                s.SheenColor = mapPs != null ? Replacing(mapPs, ColorSpace.Srgb, color, s) : IsZero(tint) ? null : color;
+                if (s.SheenColor != null) s.SheenWeight = SurfaceInput.Scalar(1, Origin(ps!));
+            }
+            else
+            {
+                if (mapPs != null) s.SheenWeight = Replacing(mapPs, ColorSpace.Linear, ScalarOf(ps), s);
+                else if (ps != null && ps.Value.Scalar() > 0) s.SheenWeight = SurfaceInput.Scalar((float)ValueMath.Clamp01(ps.Value.Scalar()), Origin(ps));
+                if (s.SheenWeight != null) s.SheenColor = SurfaceInput.Color(1, 1, 1, s.SheenWeight.Origin);
+            }
 
             var pc = m.Find("Pc");
             var mapPc = m.FindTexture("map_Pc");

@@ -274,5 +274,44 @@ namespace MaterialConverter.Tests.Conversion
             Assert.That(red.BaseColor!.Constant, Is.EqualTo(new[] { 1f, 0f, 0f }));
             Assert.That(blue.BaseColor!.Constant, Is.EqualTo(new[] { 0f, 0f, 1f }));
         }
+
+        [Test]
+        public void GivenPsAsAColour_WhenInterpreted_ThenAllThreeComponentsAreTheSheenColourAtWeightOne()
+        {
+            var s = Interpret("newmtl a\nPr 0.4\nPs 0.2 0.4 0.6\n");
+
+            Assert.That(s.SheenColor!.Constant, Is.EqualTo(new[] { 0.2f, 0.4f, 0.6f }));
+            Assert.That(s.SheenWeight!.Constant, Is.EqualTo(new[] { 1f }));
+            var sheen = MaterialConverter.Octane.Building.OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material.FindPin("sheen")!.Inline!;
+            Assert.That(sheen.FindAttribute("value")!.Text, Is.EqualTo("0.2 0.4 0.6"), "Universal's sheen colour keeps every component");
+
+            var black = Interpret("newmtl a\nPr 0.4\nPs 0 0 0\n");
+            Assert.That(black.SheenWeight, Is.Null, "a black sheen colour is no sheen");
+            var missing = Interpret("newmtl a\nPr 0.4\nPs 0.2 0.4 0.6\nmap_Ps sheen.png\n", texturesFound: false);
+            Assert.That(missing.SheenColor!.Constant, Is.EqualTo(new[] { 0.2f, 0.4f, 0.6f }), "a missing map leaves the colour");
+        }
+
+        [TestCase("newmtl a\nPr 0.4\nPm 1\nNi 1.8\n")]
+        [TestCase("newmtl a\nKs 0.5 0.5 0.5\nPr 0.4\nNi 1.8\nillum 2\n")]
+        [TestCase("newmtl a\nPr 0.4\nNi 1.8\nillum 1\n")]
+        public void GivenNiInAPbrExtensionMaterial_WhenInterpreted_ThenItIsTheIor(string mtl)
+        {
+            var s = Interpret(mtl);
+
+            Assert.That(s.Flavour, Is.EqualTo("MTL PBR"));
+            Assert.That(s.SpecularIor!.Constant, Is.EqualTo(new[] { 1.8f }));
+            Assert.That(s.Diagnostics.Count(d => d.Code == MtlInterpretationCodes.IorIgnored), Is.EqualTo(0));
+            Assert.That(Interpret("newmtl a\nPr 0.4\nNi 0\n").Diagnostics.Count(d => d.Code == MtlInterpretationCodes.IorIgnored), Is.EqualTo(1), "reported once");
+        }
+
+        [Test]
+        public void GivenTheCorpusPbrExtension_WhenInterpreted_ThenAScalarPsStaysTheSheenWeightOverWhite()
+        {
+            var library = MtlReader.ReadFile(SharedData.CorpusFile("tinyobjloader+tinyobjloader/models/pbr-mat-ext.mtl"));
+            var s = MtlInterpreter.Interpret(library.Materials[0], EffectiveOptions.Defaults);
+
+            Assert.That(s.SheenWeight!.ScalarOr(-1), Is.EqualTo(0.4f).Within(1e-6), "Ps 0.4, the value left when map_Ps is missing");
+            Assert.That(s.SheenColor!.Constant, Is.EqualTo(new[] { 1f, 1f, 1f }));
+        }
     }
 }
