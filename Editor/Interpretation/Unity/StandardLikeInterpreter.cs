@@ -41,6 +41,7 @@ namespace MaterialConverter.Interpretation.Unity
             Alpha(i, urp, color[3], mainMap, main);
             Detail(i, urp);
             if (urp) s.DoubleSided = i.FloatProperty("_Cull") != null && i.Float("_Cull", 2) == 0;
+            ReflectionSwitches(i, urp);
             if (family == UnityShaderFamily.UrpComplexLit) ClearCoat(i, main);
             else if (i.Float("_ClearCoatMask", 0) > 0)
                 s.Diagnostics.Add(Severity.Info, UnityInterpretationCodes.KeywordOff, i.FloatProperty("_ClearCoatMask")!.Location,
@@ -230,6 +231,60 @@ namespace MaterialConverter.Interpretation.Unity
             s.CoatRoughness = i.Roughness(map, TextureChannel.Green, 0, i.Float("_ClearCoatSmoothness", 1), "_ClearCoatSmoothness", i.Float("_ClearCoatSmoothness", 1), "_ClearCoatSmoothness", main);
             s.CoatIor = SurfaceInput.Scalar(1.5f, new ValueOrigin("URP clear coat (F0 0.04)", origin.Location));
             s.Diagnostics.Add(Severity.Info, UnityInterpretationCodes.CoatFixed, origin.Location, "URP's clear coat is a fixed dielectric layer.", "coat IOR 1.5");
+        }
+
+        /// <summary>
+        /// The switches that turn parts of the specular off, as Unity renders them: the keyword decides (the shader variant), the
+        /// float is the inspector's toggle that sets it (Standard.shader: [ToggleOff] _SpecularHighlights / _GlossyReflections with
+        /// _SPECULARHIGHLIGHTS_OFF / _GLOSSYREFLECTIONS_OFF; URP Lit.shader: _SpecularHighlights / _EnvironmentReflections with
+        /// _SPECULARHIGHLIGHTS_OFF / _ENVIRONMENTREFLECTIONS_OFF). A path tracer has one specular lobe for both light sources, so
+        /// one switch alone cannot be followed (reported); with both off nothing reflects in Unity, so nothing does in Octane:
+        /// specular weight 0 and no metal, whose colour Unity then shows only through its dimmed diffuse, albedo x (1 - metallic).
+        /// </summary>
+        private static void ReflectionSwitches(UnityInputs i, bool urp)
+        {
+            var s = i.Surface;
+            var reflections = urp ? "_ENVIRONMENTREFLECTIONS_OFF" : "_GLOSSYREFLECTIONS_OFF";
+            var reflectionsFloat = urp ? "_EnvironmentReflections" : "_GlossyReflections";
+            var highlightsOff = Switch(i, "_SPECULARHIGHLIGHTS_OFF", "_SpecularHighlights", "specular highlights");
+            var reflectionsOff = Switch(i, reflections, reflectionsFloat, urp ? "environment reflections" : "glossy reflections");
+            var at = i.FloatProperty(highlightsOff ? "_SpecularHighlights" : reflectionsFloat)?.Location ?? i.Material.Location;
+            if (highlightsOff && reflectionsOff)
+            {
+                var metal = s.Metalness;
+                var origin = new ValueOrigin("_SPECULARHIGHLIGHTS_OFF and " + reflections, at);
+                s.SpecularWeight = SurfaceInput.Scalar(0, origin);
+                if (metal != null && (metal.Texture != null || metal.ScalarOr(0) > 0))
+                {
+                    if (metal.Texture == null && s.BaseColor != null)
+                        s.BaseColor = UnityInputs.Scaled(s.BaseColor, 1 - metal.ScalarOr(0));
+                    else
+                        s.Diagnostics.Add(Severity.Approximated, UnityInterpretationCodes.ReflectionSwitch, metal.Origin.Location,
+                            "With highlights and reflections off, Unity shows a metal only through its diffuse, albedo x (1 - metallic), but the metalness is mapped.",
+                            "no metal; the albedo is not dimmed where the map is metallic");
+                    s.Metalness = SurfaceInput.Scalar(0, origin);
+                }
+                s.Diagnostics.Add(Severity.Info, UnityInterpretationCodes.ReflectionsOff, at,
+                    "_SPECULARHIGHLIGHTS_OFF and " + reflections + " are on: " + i.ShaderLabel + " renders neither highlights nor reflections.",
+                    "specular weight 0 and no metal (its albedo dimmed by 1 - metallic, as Unity's diffuse is): the material does not reflect");
+                return;
+            }
+            if (highlightsOff || reflectionsOff)
+                s.Diagnostics.Add(Severity.Approximated, UnityInterpretationCodes.ReflectionSwitch, at,
+                    (highlightsOff ? "_SPECULARHIGHLIGHTS_OFF" : reflections) + " is on: " + i.ShaderLabel + " renders " + (highlightsOff ? "reflections but no highlights of lights" : "highlights of lights but no reflections of the surroundings") + ".",
+                    "kept the specular: a path tracer's one specular lobe gives both, so the material shows " + (highlightsOff ? "highlights" : "reflections") + " Unity does not");
+        }
+
+        /// <summary>Whether the keyword turns the feature off; a float that says otherwise is reported (the keyword is what Unity renders).</summary>
+        private static bool Switch(UnityInputs i, string keyword, string floatName, string what)
+        {
+            var off = i.Keyword(keyword);
+            var toggle = i.FloatProperty(floatName);
+            if (toggle != null && (toggle.Value == 0) != off)
+                i.Diagnostics.Add(Severity.Info, UnityInterpretationCodes.KeywordOff, toggle.Location,
+                    floatName + " is " + UnityInputs.F(toggle.Value) + " but " + keyword + " is " + (off ? "on" : "off") + "; Unity renders by the keyword.",
+                    what + (off ? " off" : " on"));
+            return off;
         }
     }
 }

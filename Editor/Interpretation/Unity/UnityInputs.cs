@@ -230,6 +230,15 @@ namespace MaterialConverter.Interpretation.Unity
             Surface.EmissionStrength = SurfaceInput.Scalar(strength, new ValueOrigin(strength > 1 ? "peak of " + colorName + " (HDR)" : colorName, property.Location));
         }
 
+        /// <summary>A colour input with its constant part scaled by <paramref name="factor"/> (a mapped colour keeps its map).</summary>
+        public static SurfaceInput Scaled(SurfaceInput color, float factor)
+        {
+            var c = color.Constant ?? new[] { 1f, 1f, 1f };
+            var scaled = new[] { c[0] * factor, c[c.Length > 1 ? 1 : 0] * factor, c[c.Length > 2 ? 2 : 0] * factor };
+            return color.Texture != null ? SurfaceInput.Product(scaled, color.Texture, color.Origin, color.Note)
+                : SurfaceInput.Color(scaled[0], scaled[1], scaled[2], color.Origin, color.Note);
+        }
+
         public static string Describe(UnityTextureProperty t) => t.AssetPath ?? "guid " + t.Guid;
 
         public static string F(double v) => v.ToString("0.####", CultureInfo.InvariantCulture);

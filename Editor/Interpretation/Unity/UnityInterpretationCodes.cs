@@ -47,5 +47,9 @@ namespace MaterialConverter.Interpretation.Unity
         public const string ShaderIdentified = "UMAT121";
         /// <summary>A normal map named like a DirectX (Y-) map whose importer settings were not available; its green is flipped, as a guess.</summary>
         public const string NormalConventionGuessed = "UMAT122";
+        /// <summary>One of the switches that turn highlights or reflections off is on (or a mapped metal with both off): Octane's one specular lobe cannot follow it.</summary>
+        public const string ReflectionSwitch = "UMAT123";
+        /// <summary>Highlights and reflections are both off: the converted material does not reflect either.</summary>
+        public const string ReflectionsOff = "UMAT124";
     }
 }

@@ -42,6 +42,21 @@ namespace MaterialConverter.Tests.UnityYaml
         }
 
         [Test]
+        public void GivenTheCorpus_WhenEveryMatIsConverted_ThenOnlyTheKeywordsTurnReflectionsOffAndEveryGlossMapScaleIsExact()
+        {
+            var results = UnityCorpus.Files().Select(f => (file: f, material: Convert(f).Materials.Single())).ToList();
+
+            // UnityGLTF's Invisible.mat is URP Lit with the Standard-only _GlossyReflections 0 and no _OFF keyword: URP reflects.
+            var invisible = results.Single(r => r.file.EndsWith("Invisible.mat", StringComparison.Ordinal)).material;
+            Assert.That(invisible.Diagnostics.Where(d => d.Code == MaterialConverter.Interpretation.Unity.UnityInterpretationCodes.ReflectionSwitch
+                || d.Code == MaterialConverter.Interpretation.Unity.UnityInterpretationCodes.ReflectionsOff), Is.Empty);
+            Assert.That(results.SelectMany(r => r.material.Diagnostics).Where(d => d.Code == "UMAT104"), Is.Empty, "no scale or remap is approximated any more");
+            var affine = results.Where(r => r.material.Surface.SpecularRoughness?.Offset != 0 && r.material.Surface.SpecularRoughness?.Texture != null).ToList();
+            TestContext.WriteLine(affine.Count + " corpus materials take roughness from a map as offset + scale x map");
+            Assert.That(affine, Is.Not.Empty);
+        }
+
+        [Test]
         public void GivenTheCorpus_WhenEveryMatIsConverted_ThenEachShaderFamilyIsRecognisedAsTheManifestSays()
         {
             var flavours = UnityCorpus.Files().Select(f => Convert(f).Materials.Single().Surface.Flavour).GroupBy(f => f).ToDictionary(g => g.Key, g => g.Count());
