@@ -10,8 +10,7 @@ namespace MaterialConverter.Interpretation.Unity
         public const string UnknownShader = "UMAT102";
         /// <summary>Lost: a texture of an unknown shader matched no common name; it was not used.</summary>
         public const string GuessUnused = "UMAT103";
-        /// <summary>Roughness = 1 - scale x smoothness map (or a smoothness / metallic remap) cannot be expressed exactly by nodes.</summary>
-        public const string RemapApproximated = "UMAT104";
+        // UMAT104 (a smoothness scale or remap approximated) is retired: scales and remaps are written exactly with texture math nodes.
         /// <summary>Info: the specular workflow (specular colour instead of metallic) was converted to metallic-roughness exactly.</summary>
         public const string SpecularWorkflow = "UMAT105";
         /// <summary>A map's own tiling and offset are ignored by the shader, which tiles every main map by the base map's.</summary>
@@ -57,5 +56,9 @@ namespace MaterialConverter.Interpretation.Unity
         public const string MaterialTypeMapLost = "UMAT132";
         /// <summary>Info: a texture slot the shader does not read, left from an earlier shader; Unity does not use it either.</summary>
         public const string StaleSlot = "UMAT133";
+        /// <summary>One of the switches that turn highlights or reflections off is on (or a mapped metal with both off): Octane's one specular lobe cannot follow it.</summary>
+        public const string ReflectionSwitch = "UMAT123";
+        /// <summary>Highlights and reflections are both off: the converted material does not reflect either.</summary>
+        public const string ReflectionsOff = "UMAT124";
     }
 }

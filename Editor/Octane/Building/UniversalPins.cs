@@ -7,7 +7,8 @@ namespace MaterialConverter.Octane.Building
 {
     /// <summary>
     /// SurfaceDescription -> Universal material (130) pins (octane-reference.md §3, §5). Universal has no specular colour,
-    /// no coat colour separate from coat weight, and no subsurface pins: those are reported, not guessed.
+    /// no coat colour separate from coat weight, and no subsurface pins: those are reported, not guessed. Transmission colour
+    /// at a depth becomes an Absorption medium on <c>medium</c> (<see cref="AbsorptionMedium"/>).
     /// </summary>
     internal static class UniversalPins
     {
@@ -24,8 +25,10 @@ namespace MaterialConverter.Octane.Building
             // Thin-walled subsurface without specular transmission is diffuse transmission (OpenPBR thin-walled subsurface):
             // Universal's "Thin wall (diffuse)" transmission type, which Octane recommends for leaves.
             var diffuseTransmission = s.ThinWalled && s.SubsurfaceWeight != null && s.TransmissionWeight == null;
-            var transmission = diffuseTransmission ? s.SubsurfaceWeight!.ScalarOr(0) : s.TransmissionWeight?.ScalarOr(0) ?? 0;
-            pins.Color("albedo", Albedo(s, transmission, diffuseTransmission ? s.SubsurfaceWeight : s.TransmissionWeight), "base colour");
+            var transmissionInput = diffuseTransmission ? s.SubsurfaceWeight : s.TransmissionWeight;
+            var transmission = transmissionInput?.ScalarOr(0) ?? 0;
+            // A mapped weight varies per texel, so its factor alone would darken the opaque texels too: the albedo stays as given.
+            pins.Color("albedo", Albedo(s, transmissionInput?.Texture != null ? 0 : transmission, transmissionInput), "base colour");
             pins.Scalar("metallic", s.Metalness, "metalness");
             pins.Scalar("specular", s.SpecularWeight, "specular weight");
             if (s.SpecularColor != null && !IsWhite(s.SpecularColor))
@@ -58,9 +61,20 @@ namespace MaterialConverter.Octane.Building
             else if (transmission > 0 || s.TransmissionWeight?.Texture != null)
             {
                 pins.Enum("transmissionType", s.ThinWalled ? k_TransmissionThinWall : k_TransmissionSpecular);
-                pins.Color("transmission", Weighted(s.TransmissionColor, s.TransmissionWeight!), "transmission");
-                pins.NoPin("transmission depth", s.TransmissionDepth, k_Target,
-                    "dropped; Universal tints transmission at the surface, and volume absorption needs an Absorption medium node");
+                if (AbsorptionMedium.Applies(s))
+                {
+                    // The colour is reached at the depth inside the volume (Beer's law), not at the surface: the medium carries it.
+                    pins.Color("transmission", s.TransmissionWeight, "transmission");
+                    pins.Node("medium", AbsorptionMedium.Build(pins, s));
+                }
+                else
+                {
+                    pins.Color("transmission", Weighted(s.TransmissionColor, s.TransmissionWeight!), "transmission");
+                    if (AbsorptionMedium.Absorbs(s))
+                        pins.NoPin("transmission depth", s.TransmissionDepth, k_Target, s.ThinWalled
+                            ? "dropped; a thin-walled surface has no inside to absorb in, so the colour tints the surface"
+                            : "dropped; an Absorption medium takes a constant colour and depth, so the textured one tints the surface");
+                }
             }
             SharedPins.Dispersion(pins, s, "index4");
 

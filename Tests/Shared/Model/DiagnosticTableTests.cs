@@ -79,7 +79,7 @@ namespace MaterialConverter.Tests.Model
                 else if (!row.IsRetired && !s_SeverityWords.Contains(row.Severity.ToLowerInvariant())) problems.Add(row + ": the severity cell must be one word");
             }
             Assert.That(problems, Is.Empty);
-            Assert.That(DiagnosticSources.ManualRows().Count(r => r.IsRetired), Is.EqualTo(2), "MTL029 and OCB009");
+            Assert.That(DiagnosticSources.ManualRows().Count(r => r.IsRetired), Is.EqualTo(3), "MTL029, OCB009 and UMAT104");
         }
 
         [Test]
