@@ -58,6 +58,7 @@ namespace MaterialConverter.Model.Diagnostics
             Row("MTL028", Info, Mtl),
             Row("MTL030", Info, Mtl),
             Row("MTL031", Approximated, Mtl),
+            Row("MTL032", Info, Mtl),
             // ObjCodes (diagnostics-mtl.md)
             Row("OBJ001", Error, Mtl),
             Row("OBJ002", Error, Mtl),

@@ -58,5 +58,7 @@ namespace MaterialConverter.Readers.Mtl
         public const string UnclosedQuote = "MTL030";
         /// <summary>A control character (NUL and other C0 codes but tab and line breaks) was read as a space.</summary>
         public const string ControlCharacter = "MTL031";
+        /// <summary>A map's file name as read names no file, but a longer or shorter run of its words does (names with spaces); that file is used.</summary>
+        public const string FileNameFromDisk = "MTL032";
     }
 }

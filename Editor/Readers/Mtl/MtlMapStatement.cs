@@ -1,3 +1,4 @@
+using System;
 using System.Collections.Generic;
 using System.Text;
 using MaterialConverter.Model.Diagnostics;
@@ -10,7 +11,10 @@ namespace MaterialConverter.Readers.Mtl
     /// A map statement (<c>map_Kd [-options args] file name</c>): its options with their arities (<see cref="MtlMapOption"/>)
     /// and its file name. The file name is everything after the options (names with spaces), or the inside of double
     /// quotes; a "#..." after it is a comment only when the text before it already ends in an extension; options written
-    /// after the file name (tinyobjloader issue 85) are read when everything after the name parses as options.
+    /// after the file name (tinyobjloader issue 85) are read when everything after the name parses as options. When the reader
+    /// can ask whether a file exists, a name that does not is resolved as obj2gltf and Blender read names with spaces: the
+    /// longest run of words that names an existing file wins, taking back numbers an option would otherwise have swallowed
+    /// (<c>-s 1 2 3 file.png</c> with a file "3 file.png") or leaving trailing words out (MTL032).
     /// </summary>
     internal sealed class MtlMapStatement
     {
@@ -20,8 +24,11 @@ namespace MaterialConverter.Readers.Mtl
 
         private List<MtlToken> Tokens => m_Line.Tokens;
 
-        /// <summary>The texture the statement binds to <paramref name="slot"/>, or null when it names no file (reported).</summary>
-        public SourceTexture? Read(MtlLine line, string slot, int keywordPos, int args, DiagnosticBag diagnostics)
+        /// <summary>
+        /// The texture the statement binds to <paramref name="slot"/>, or null when it names no file (reported).
+        /// <paramref name="exists"/> answers whether a name as written names a file (null: never asked).
+        /// </summary>
+        public SourceTexture? Read(MtlLine line, string slot, int keywordPos, int args, DiagnosticBag diagnostics, Func<string, bool>? exists = null)
         {
             m_Line = line;
             m_Diagnostics = diagnostics;
@@ -55,13 +62,32 @@ namespace MaterialConverter.Readers.Mtl
                     Report(Severity.Info, MtlCodes.HashInFileName, Tokens[j].Start, "'#' after '" + before + "', which has no file extension", "kept it as part of the file name");
                 hashKept = true;
             }
+            var trailing = -1;
+            var trailingEnd = last;
             for (var k = first + 1; k < last; k++)
             {
                 if (!IsOptionToken(k) || ReadOptions(k, last, false, true, null) != last) continue;
                 ReadOptions(k, last, false, false, pending);
+                trailing = k;
                 Report(Severity.Info, MtlCodes.OptionsAfterFileName, Tokens[k].Start, "map options after the file name", "read them as options");
                 last = k;
                 break;
+            }
+
+            if (exists != null && line.Text[Tokens[first].Start] != '"' && !exists(line.Substring(Tokens[first].Start, Tokens[last - 1].End))
+                && ExistingRun(first, last, exists, out var runStart, out var runEnd))
+            {
+                Report(Severity.Info, MtlCodes.FileNameFromDisk, Tokens[runStart].Start,
+                    "'" + line.Substring(Tokens[first].Start, Tokens[last - 1].End) + "' names no file, but '" + line.Substring(Tokens[runStart].Start, Tokens[runEnd - 1].End) + "' does",
+                    runEnd < last ? "used that file and ignored the words after it" : "used that file; the words before it are not option arguments");
+                if (runStart != first)
+                {
+                    pending = new TextureOptions();
+                    ReadOptions(0, runStart, false, false, pending);
+                    if (trailing >= 0) ReadOptions(trailing, trailingEnd, false, false, pending);
+                }
+                first = runStart;
+                last = runEnd;
             }
 
             var nameToken = Tokens[first];
@@ -90,6 +116,37 @@ namespace MaterialConverter.Readers.Mtl
             var texture = new SourceTexture(slot, path, line.Location(nameToken.Start));
             pending.ApplyTo(texture);
             return texture;
+        }
+
+        /// <summary>
+        /// The longest run of words that names an existing file: starting earlier than <paramref name="first"/> where the words
+        /// before the run still parse as options, or ending before <paramref name="last"/>; false when none exists.
+        /// </summary>
+        private bool ExistingRun(int first, int last, Func<string, bool> exists, out int start, out int end)
+        {
+            var best = 0;
+            start = end = -1;
+            for (var s = 1; s <= first; s++)
+            {
+                if (IsOptionToken(s) || (s < first && ReadOptions(0, s, false, true, null) != s)) continue;
+                for (var e = last; e > s && e - s > best; e--)
+                {
+                    if (s == first && e == last) continue;
+                    if (!exists(m_Line.Substring(Tokens[s].Start, Tokens[e - 1].End))) continue;
+                    best = e - s;
+                    start = s;
+                    end = e;
+                }
+            }
+            if (first == 0)
+                for (var e = last - 1; e > 0 && e > best; e--)
+                    if (exists(m_Line.Substring(Tokens[0].Start, Tokens[e - 1].End)))
+                    {
+                        start = 0;
+                        end = e;
+                        break;
+                    }
+            return start >= 0;
         }
 
         private void Report(Severity severity, string code, int position, string message, string action)

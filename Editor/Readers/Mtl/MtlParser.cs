@@ -36,10 +36,14 @@ namespace MaterialConverter.Readers.Mtl
         private SourceLocation? m_FirstOrphan;
         private string m_FirstOrphanKeyword = "";
 
-        public MtlParser(string text, MtlLibrary library, MtlReaderOptions options)
+        private readonly Func<string, bool>? m_FileExists;
+
+        /// <param name="fileExists">Whether a map's name as written names a file (names with spaces); null never asks.</param>
+        public MtlParser(string text, MtlLibrary library, MtlReaderOptions options, Func<string, bool>? fileExists = null)
         {
             m_Library = library;
             m_Options = options;
+            m_FileExists = fileExists;
             m_Lines = new MtlLineReader(text, library.FileName, options.MaxLineLength);
         }
 
@@ -183,7 +187,7 @@ namespace MaterialConverter.Readers.Mtl
         private void Texture(string slot, bool isPbr, int keywordPos, int args)
         {
             var material = m_Material!;
-            var texture = m_Maps.Read(m_Line, slot, keywordPos, args, material.Diagnostics);
+            var texture = m_Maps.Read(m_Line, slot, keywordPos, args, material.Diagnostics, m_FileExists);
             if (texture == null) return;
             material.Textures.Add(texture);
             material.Properties.Add(new SourceProperty(slot, SourceValue.Of(texture.PathAsWritten), m_Line.Location(keywordPos)));

@@ -32,7 +32,9 @@ namespace MaterialConverter.Readers.Mtl
         public const string XyzQualifier = "xyz";
 
         /// <summary>Reads an MTL file's bytes; <paramref name="fileName"/> is only used to name locations.</summary>
-        public static MtlLibrary Read(byte[] bytes, string fileName, MtlReaderOptions? options = null)
+        public static MtlLibrary Read(byte[] bytes, string fileName, MtlReaderOptions? options = null) => Read(bytes, fileName, options, null);
+
+        private static MtlLibrary Read(byte[] bytes, string fileName, MtlReaderOptions? options, Func<string, bool>? fileExists)
         {
             options ??= new MtlReaderOptions();
             var library = new MtlLibrary(fileName);
@@ -49,7 +51,7 @@ namespace MaterialConverter.Readers.Mtl
                     decoded.InvalidByteCount + " byte(s) are not valid UTF-8", "decoded them as Windows-1252 / Latin-1");
             if (decoded.GuessedWithoutBom)
                 library.Diagnostics.Add(Severity.Info, MtlCodes.Utf16WithoutBom, new SourceLocation(fileName), "UTF-16 text without a byte-order mark", "decoded it as " + decoded.Encoding);
-            new MtlParser(ControlCharacters.Replace(decoded.Text, fileName, MtlCodes.ControlCharacter, library.Diagnostics), library, options).Parse();
+            new MtlParser(ControlCharacters.Replace(decoded.Text, fileName, MtlCodes.ControlCharacter, library.Diagnostics), library, options, fileExists).Parse();
             return library;
         }
 
@@ -88,10 +90,11 @@ namespace MaterialConverter.Readers.Mtl
             {
                 return Failed(path, e.Message);
             }
-            var library = Read(bytes, path, options);
             var lookup = options.ResolveTexture;
-            if (lookup == null) return library;
             var folder = PathText.GetDirectory(PathText.Normalize(fileSystem.GetFullPath(path))) ?? "";
+            // Map names with spaces are settled against the same lookup that resolves the textures.
+            var library = Read(bytes, path, options, lookup == null ? (Func<string, bool>?)null : name => lookup(name, folder, options.ModelFolder).Found);
+            if (lookup == null) return library;
             foreach (var material in library.Materials)
                 foreach (var texture in material.Textures)
                     TextureBinding.Resolve(texture, lookup, folder, options.ModelFolder, material.Diagnostics);

@@ -15,7 +15,8 @@ namespace MaterialConverter.Readers.Mtl
     /// <para>
     /// An mtllib line is first tried as ONE file name (Blender 3.3 writes <c>mtllib blender_331_space texture_0_mtl.mtl</c>
     /// for a file with a space), then split at unescaped blanks (<c>a.mtl b\ c.mtl</c> is two names, as tinyobjloader
-    /// reads it). When no mtllib resolves, an .mtl with the OBJ's own name beside it is used (Blender, assimp: "implicit
+    /// reads it), each name being the longest run of words that names an existing file (obj2gltf and Blender read names
+    /// with spaces). When no mtllib resolves, an .mtl with the OBJ's own name beside it is used (Blender, assimp: "implicit
     /// MTL"), with an Info diagnostic.
     /// </para>
     /// </summary>
@@ -101,18 +102,23 @@ namespace MaterialConverter.Readers.Mtl
                     found += Add(result, statement, Unescape(statement.Text), whole) ? 1 : 0;
                     continue;
                 }
-                var names = SplitNames(statement.Text);
-                if (names.Count <= 1)
+                var words = SplitNames(statement.Text);
+                if (words.Count <= 1)
                 {
-                    Add(result, statement, names.Count == 1 ? names[0] : statement.Text, whole);
+                    Add(result, statement, words.Count == 1 ? words[0] : statement.Text, whole);
                     continue;
                 }
                 var foundHere = 0;
-                foreach (var name in names)
-                    if (Add(result, statement, name, resolver.Resolve(name, folder))) foundHere++;
+                var names = 0;
+                for (var i = 0; i < words.Count; names++)
+                {
+                    var (name, next, resolution) = LongestExistingRun(words, i, folder, resolver);
+                    if (Add(result, statement, name, resolution)) foundHere++;
+                    i = next;
+                }
                 if (foundHere == 0)
                     result.Diagnostics.Add(Severity.Info, ObjCodes.LineUnresolved, statement.Location,
-                        "none of the " + names.Count + " names on this mtllib line exists, nor the whole line as one file name ('" + statement.Text + "')", "no library from this line");
+                        "none of the " + names + " names on this mtllib line exists, nor the whole line as one file name ('" + statement.Text + "')", "no library from this line");
                 found += foundHere;
             }
             if (found > 0 || !useImplicit) return;
@@ -174,6 +180,25 @@ namespace MaterialConverter.Readers.Mtl
             if (resolution.Kind != TextureResolutionKind.AsWritten)
                 result.Diagnostics.Add(Severity.Info, ObjCodes.LibraryFoundElsewhere, statement.Location, "mtllib '" + name + "' found " + resolution.How + ": " + resolution.ResolvedPath, "used that file");
             return true;
+        }
+
+        /// <summary>
+        /// The library name that starts at word <paramref name="from"/>: the longest run of words that names an existing file
+        /// (<c>mtllib my materials.mtl other.mtl</c> is "my materials.mtl" and "other.mtl" when those exist), else, as obj2gltf
+        /// groups names, the words up to the next one ending in ".mtl" (the rest of the line when none does).
+        /// </summary>
+        private static (string name, int next, TextureResolution resolution) LongestExistingRun(List<string> words, int from, string folder, TextureResolver resolver)
+        {
+            for (var end = words.Count; end > from; end--)
+            {
+                var candidate = string.Join(" ", words.GetRange(from, end - from));
+                var resolution = resolver.Resolve(candidate, folder);
+                if (resolution.Found) return (candidate, end, resolution);
+            }
+            var last = from;
+            while (last < words.Count - 1 && !words[last].EndsWith(".mtl", StringComparison.OrdinalIgnoreCase)) last++;
+            var name = string.Join(" ", words.GetRange(from, last + 1 - from));
+            return (name, last + 1, resolver.Resolve(name, folder));
         }
 
         /// <summary>Splits an mtllib line at blanks that are not escaped (<c>a\ b.mtl</c>) nor quoted.</summary>

@@ -2,6 +2,7 @@ using System.Collections.Generic;
 using System.Linq;
 using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.Source;
+using MaterialConverter.Model.Textures;
 using MaterialConverter.Readers.Mtl;
 using NUnit.Framework;
 using static MaterialConverter.Tests.Mtl.MtlTestText;
@@ -256,6 +257,58 @@ namespace MaterialConverter.Tests.Mtl
                 Assert.That(material.Diagnostics, Is.Empty, statement);
                 Assert.That(material.Textures.Single().Options.Single(), Is.EqualTo(new KeyValuePair<string, string>(pair.Key, pair.Value)), statement);
             }
+        }
+
+        private static SourceTexture ReadFromDisk(string statement, params string[] files) => ReadFromDisk(statement, out _, files);
+
+        private static SourceTexture ReadFromDisk(string statement, out SourceMaterial material, params string[] files)
+        {
+            var fileSystem = new InMemoryFileSystem().AddFile("/m/test.mtl", "newmtl m\n" + statement + "\n");
+            foreach (var file in files) fileSystem.AddFile("/m/" + file);
+            var library = MtlReader.ReadFile("/m/test.mtl", new MtlReaderOptions { FileSystem = fileSystem, ResolveTexture = new TextureResolver(fileSystem).Resolve });
+            material = library.Materials.Single();
+            return material.Textures.Single();
+        }
+
+        [Test]
+        public void GivenANameWithSpacesWhoseShorterRunExists_WhenRead_ThenThatFileIsUsedAndTheRestReported()
+        {
+            var texture = ReadFromDisk("map_Kd my wood.png old", out var material, "my wood.png");
+
+            Assert.That(texture.PathAsWritten, Is.EqualTo("my wood.png"));
+            Assert.That(texture.ResolvedPath, Is.EqualTo("/m/my wood.png"));
+            var note = material.Diagnostics.Single(d => d.Code == MtlCodes.FileNameFromDisk);
+            Assert.That(note.Message, Does.Contain("'my wood.png old' names no file, but 'my wood.png' does"));
+            Assert.That(note.Action, Does.Contain("ignored the words after it"));
+        }
+
+        [Test]
+        public void GivenANumberAnOptionSwallowedThatBelongsToTheName_WhenRead_ThenTheLongerExistingNameWinsAndTheOptionKeepsTheRest()
+        {
+            var texture = ReadFromDisk("map_Kd -s 1 2 3 file.png", out var material, "3 file.png");
+
+            Assert.That(texture.PathAsWritten, Is.EqualTo("3 file.png"), "file.png does not exist; the run that takes back the 3 does");
+            Assert.That(Options(texture), Is.EqualTo("-s=1 2"));
+            Assert.That(material.Diagnostics.Select(d => d.Code), Has.Member(MtlCodes.FileNameFromDisk));
+        }
+
+        [Test]
+        public void GivenANameThatExistsAsWritten_WhenRead_ThenNoShorterRunIsTried()
+        {
+            var texture = ReadFromDisk("map_Kd my wood.png", out var material, "my wood.png", "wood.png");
+
+            Assert.That(texture.PathAsWritten, Is.EqualTo("my wood.png"));
+            Assert.That(material.Diagnostics.Where(d => d.Code == MtlCodes.FileNameFromDisk), Is.Empty);
+        }
+
+        [Test]
+        public void GivenANameWithSpacesThatNoRunNames_WhenRead_ThenKeptAsWrittenAndReportedMissing()
+        {
+            var texture = ReadFromDisk("map_Kd my wood.png", out var material);
+
+            Assert.That(texture.PathAsWritten, Is.EqualTo("my wood.png"));
+            Assert.That(texture.ResolvedPath, Is.Null);
+            Assert.That(material.Diagnostics.Where(d => d.Code == MtlCodes.FileNameFromDisk), Is.Empty);
         }
     }
 }

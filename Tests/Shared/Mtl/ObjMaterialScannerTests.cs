@@ -100,6 +100,19 @@ namespace MaterialConverter.Tests.Mtl
         }
 
         [Test]
+        public void GivenNamesWithSpacesBesideOtherNames_WhenResolved_ThenEachIsTheLongestRunOfWordsThatExists()
+        {
+            var fileSystem = new InMemoryFileSystem().AddFile("/m/scene.obj", "mtllib my materials.mtl other.mtl old stuff.mtl\n")
+                .AddFile("/m/my materials.mtl").AddFile("/m/other.mtl").AddFile("/m/materials.mtl");
+            var result = ScanInMemory(fileSystem, "/m/scene.obj");
+
+            Assert.That(result.Libraries.Select(l => l.Name + "=" + (l.ResolvedPath ?? "-")),
+                Is.EqualTo(new[] { "my materials.mtl=/m/my materials.mtl", "other.mtl=/m/other.mtl", "old stuff.mtl=-" }),
+                "the longest existing run wins over the shorter materials.mtl; a missing name runs to the next .mtl word, as obj2gltf groups it");
+            Assert.That(Codes(result), Is.EqualTo(new[] { ObjCodes.MissingLibrary }));
+        }
+
+        [Test]
         public void GivenSeveralMtllibStatements_WhenResolved_ThenAllInOrderAndDuplicatesOnce()
         {
             var fileSystem = new InMemoryFileSystem().AddFile("/m/scene.obj", "mtllib a.mtl\nmtllib ../shared/b.mtl\nmtllib ./a.mtl\n").AddFile("/m/a.mtl").AddFile("/shared/b.mtl");
