@@ -32,10 +32,13 @@ namespace MaterialConverter.Pipeline
         /// <summary>Both swatches and their appearance difference, once <see cref="AddPreview"/> has run; null before.</summary>
         public MaterialPreview? Preview { get; private set; }
 
-        /// <summary>Draws both swatches (<see cref="MaterialPreviewer"/>), keeps them as <see cref="Preview"/> and adds the preview's diagnostics.</summary>
+        /// <summary>
+        /// Draws both swatches (<see cref="MaterialPreviewer"/>: the source from <see cref="Source"/>, the conversion from the built
+        /// graph), keeps them as <see cref="Preview"/> and adds the preview's diagnostics.
+        /// </summary>
         public MaterialPreview AddPreview(ITextureSource textures, PreviewSettings settings)
         {
-            var preview = MaterialPreviewer.Preview(Source, Surface, Build.Material, textures, settings);
+            var preview = MaterialPreviewer.Preview(Source, Build.Graph, textures, settings);
             Diagnostics.AddRange(preview.Diagnostics);
             Preview = preview;
             return preview;

@@ -1,5 +1,4 @@
 using System;
-using MaterialConverter.Interpretation.Fbx;
 using MaterialConverter.Model;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
@@ -17,21 +16,20 @@ namespace MaterialConverter.Preview
         private static readonly float[] s_White = { 1, 1, 1 };
 
         /// <summary>Arnold / Maya standardSurface, 3ds Max Physical, PBR Material and OpenPBR: all drawn with Standard Surface's model.</summary>
-        public static SurfaceDescription StandardSurfaceFamily(SourceMaterial m, FbxFlavour flavour)
+        public static SurfaceDescription StandardSurfaceFamily(SourceMaterial m, FbxSourceModel model)
         {
-            switch (flavour)
+            switch (model)
             {
-                case FbxFlavour.ArnoldMax:
+                case FbxSourceModel.StandardSurfaceMax:
                     return StandardSurface(new FbxSourceValues(m, ArnoldMaxPrefix(m)), true);
-                case FbxFlavour.ArnoldMaya:
-                case FbxFlavour.StandardSurfaceMaya:
+                case FbxSourceModel.StandardSurfaceMaya:
                     return StandardSurface(new FbxSourceValues(m, "Maya|"), false);
-                case FbxFlavour.MaxPhysical:
+                case FbxSourceModel.MaxPhysical:
                     return Physical(new FbxSourceValues(m, "3dsMax|Parameters|"));
-                case FbxFlavour.MaxOpenPbr:
+                case FbxSourceModel.MaxOpenPbr:
                     return OpenPbr(new FbxSourceValues(m, "3dsMax|Parameters|"));
                 default:
-                    return MaxPbr(new FbxSourceValues(m, "3dsMax|main|"), flavour == FbxFlavour.MaxPbrSpecGloss);
+                    return MaxPbr(new FbxSourceValues(m, "3dsMax|main|"), model == FbxSourceModel.MaxPbrSpecGloss);
             }
         }
 

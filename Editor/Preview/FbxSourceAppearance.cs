@@ -1,5 +1,4 @@
 using System;
-using MaterialConverter.Interpretation.Fbx;
 using MaterialConverter.Model;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
@@ -7,9 +6,9 @@ using MaterialConverter.Model.Surface;
 namespace MaterialConverter.Preview
 {
     /// <summary>
-    /// FBX materials in their own applications' terms, read straight from the properties. The flavour and the exporter are
-    /// told apart by the same identity rules the converter uses (class IDs, TypeIds and exporter names are facts, not
-    /// interpretations); every value is then read afresh here, so a wrong interpretation shows up as a difference.
+    /// FBX materials in their own applications' terms, read straight from the properties. The application model and the
+    /// exporter are decided here (<see cref="FbxSourceModels"/>, <see cref="FbxSourceExporter"/>), apart from the converter's
+    /// flavour detection, and every value is read afresh, so a wrong detection or interpretation shows up as a difference.
     /// Classic Lambert / Phong are drawn as Autodesk's FBX viewers draw them (fixed-function Blinn-Phong: Diffuse x
     /// DiffuseFactor, Specular x SpecularFactor, ShininessExponent, Opacity); Blender-written Phong as Blender's importer
     /// reads it back into a Principled BSDF; the PBR shaders through <see cref="FbxPbrSourceAppearance"/>.
@@ -43,21 +42,21 @@ namespace MaterialConverter.Preview
         public SourceAppearance? Read(SourceMaterial source)
         {
             if (!string.Equals(source.Format, "fbx", StringComparison.OrdinalIgnoreCase)) return null;
-            var flavour = FbxFlavourRules.Detect(source, out _).Flavour;
-            var exporter = FbxExporter.Detect(source.Exporter);
-            switch (flavour)
+            var model = FbxSourceModels.Detect(source);
+            var exporter = FbxSourceExporter.Of(source.Exporter);
+            switch (model)
             {
-                case FbxFlavour.Lambert:
-                case FbxFlavour.Phong:
-                    return SourceAppearance.FromPhong(Classic(source, flavour == FbxFlavour.Lambert, exporter));
-                case FbxFlavour.BlenderPrincipled:
+                case FbxSourceModel.Lambert:
+                case FbxSourceModel.Phong:
+                    return SourceAppearance.FromPhong(Classic(source, model == FbxSourceModel.Lambert, exporter));
+                case FbxSourceModel.BlenderPrincipled:
                     return SourceAppearance.FromPbr(BlenderPrincipled(source), PbrShadingModel.Principled);
-                case FbxFlavour.StingrayPbs:
+                case FbxSourceModel.StingrayPbs:
                     return SourceAppearance.FromPbr(FbxPbrSourceAppearance.Stingray(source), Stingray);
-                case FbxFlavour.MaxGltf:
+                case FbxSourceModel.MaxGltf:
                     return SourceAppearance.FromPbr(FbxPbrSourceAppearance.Gltf(source), PbrShadingModel.Gltf);
                 default:
-                    return SourceAppearance.FromPbr(FbxPbrSourceAppearance.StandardSurfaceFamily(source, flavour), StandardSurface);
+                    return SourceAppearance.FromPbr(FbxPbrSourceAppearance.StandardSurfaceFamily(source, model), StandardSurface);
             }
         }
 
@@ -67,7 +66,7 @@ namespace MaterialConverter.Preview
         /// the map white x DiffuseFactor, anchors-mission.md §1.4); a map on a factor multiplies the colour. Blender Internal
         /// files (add-on before 4.12) wrote Shininess = (hardness - 1) / 5.1 and SpecularFactor = intensity / 2: undone here.
         /// </summary>
-        private static PhongMaterial Classic(SourceMaterial m, bool lambert, FbxExporter exporter)
+        private static PhongMaterial Classic(SourceMaterial m, bool lambert, FbxSourceExporter exporter)
         {
             var v = new FbxSourceValues(m, "");
             var phong = new PhongMaterial(m.Name)
@@ -133,7 +132,7 @@ namespace MaterialConverter.Preview
         /// Maya's colour-with-factor-1 and 3ds Max's white-with-amount alike. A transparency map is white = clear (FBX SDK,
         /// Maya); 3ds Max and Blender put an opacity map there (white = opaque). Null when opaque.
         /// </summary>
-        private static SurfaceInput? Dissolve(FbxSourceValues v, FbxExporter exporter)
+        private static SurfaceInput? Dissolve(FbxSourceValues v, FbxSourceExporter exporter)
         {
             var map = v.Map("TransparencyFactor") ?? v.Map("TransparentColor") ?? v.Map("Transparent");
             if (map != null)

@@ -64,7 +64,7 @@ namespace MaterialConverter.Preview
         /// </summary>
         public static TextureReference Texture(SourceTexture t, ColorSpace colorSpace, TextureChannel? channel = null)
         {
-            var reference = Interpretation.TextureReferences.From(t, colorSpace, channel);
+            var reference = SourceTextures.Reference(t, colorSpace, channel ?? t.Channel);
             var tx = At(t.UvOffset, 0, 0);
             var ty = At(t.UvOffset, 1, 0);
             var sx = At(t.UvScale, 0, 1);

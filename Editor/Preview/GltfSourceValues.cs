@@ -1,6 +1,4 @@
 using System;
-using MaterialConverter.Interpretation;
-using MaterialConverter.Interpretation.Gltf;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
 
@@ -42,14 +40,23 @@ namespace MaterialConverter.Preview
         {
             var texture = m.FindTexture(slot);
             if (texture == null) return null;
-            var reference = TextureReferences.From(texture, space, channel);
-            // The reader keeps the transform as written, in glTF's V-down UVs (§3.8.2.3). GltfTextureTransform is only the
-            // extension's affine map conjugated by the flip v -> 1 - v (checked against the README's T x R x S and issue
-            // KhronosGroup/glTF#1563 on the rotation's sign), not an interpretation choice, so both sides may share it.
-            reference.Transform = GltfTextureTransform.ToUvTransform(
-                At(texture.UvOffset, 0, 0), At(texture.UvOffset, 1, 0), IsFinite(texture.UvRotation) ? texture.UvRotation : 0,
+            var reference = SourceTextures.Reference(texture, space, channel);
+            reference.Transform = Placement(At(texture.UvOffset, 0, 0), At(texture.UvOffset, 1, 0), IsFinite(texture.UvRotation) ? texture.UvRotation : 0,
                 At(texture.UvScale, 0, 1), At(texture.UvScale, 1, 1));
             return reference;
+        }
+
+        /// <summary>
+        /// KHR_texture_transform in the swatch's V-up UVs. The reader keeps the extension's offset, rotation and scale as written,
+        /// in glTF's V-down UVs (§3.8.2.3), where the README applies uv' = T R S uv with R = [cos r, sin r; -sin r, cos r]. With
+        /// v = 1 - v' on both sides that map becomes: the same scale, the same angle counter-clockwise, and the offset
+        /// (ox + sy sin r, 1 - oy - sy cos r); without rotation, glTFast's and UniVRM's offset.y = 1 - offset.y - scale.y.
+        /// </summary>
+        internal static UvTransform Placement(double offsetU, double offsetV, double rotation, double scaleU, double scaleV)
+        {
+            var sin = Math.Sin(rotation);
+            var cos = Math.Cos(rotation);
+            return new UvTransform((float)scaleU, (float)scaleV, (float)(offsetU + scaleV * sin), (float)(1 - offsetV - scaleV * cos), (float)(rotation * 180 / Math.PI));
         }
 
         /// <summary>A normal textureInfo's scale (§5.21, default 1), 1 when it is not finite.</summary>

@@ -21,7 +21,7 @@ namespace MaterialConverter.Preview
 
         /// <summary>The source as its own shading model draws it, or null when its format has no source model.</summary>
         public Swatch? Source { get; }
-        /// <summary>The SurfaceDescription as the Octane target draws it.</summary>
+        /// <summary>The built Octane graph as its material node draws it.</summary>
         public Swatch Converted { get; }
         /// <summary>Source vs converted, or null without a source swatch.</summary>
         public AppearanceDifference? Difference { get; }

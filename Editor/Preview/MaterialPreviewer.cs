@@ -3,25 +3,23 @@ using System.Collections.Generic;
 using System.Diagnostics;
 using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.Source;
-using MaterialConverter.Model.Surface;
-using MaterialConverter.Octane.Catalogue;
 using MaterialConverter.Octane.Graph;
 
 namespace MaterialConverter.Preview
 {
     /// <summary>
-    /// Draws both swatches of a converted material and measures their difference. What the preview itself has to say
-    /// (no source model, an image it cannot decode) comes back in <see cref="MaterialPreview.Diagnostics"/>, for the host
+    /// Draws both swatches of a converted material and measures their difference: the source as its own application shades
+    /// it (from the source properties alone) and the conversion as the built Octane graph's pins say (never from the
+    /// SurfaceDescription between them), so a wrong interpretation and a wrong graph both show. What the preview itself has
+    /// to say (no source model, an image it cannot decode) comes back in <see cref="MaterialPreview.Diagnostics"/>, for the host
     /// to add to the material's own.
     /// </summary>
     public static class MaterialPreviewer
     {
-        public static MaterialPreview Preview(SourceMaterial sourceMaterial, SurfaceDescription surface, OctaneNode material,
-            ITextureSource textures, PreviewSettings settings)
+        public static MaterialPreview Preview(SourceMaterial sourceMaterial, OctaneGraph graph, ITextureSource textures, PreviewSettings settings)
         {
             var clock = Stopwatch.StartNew();
-            var target = material.Type == OctaneNodeTypes.StandardSurface ? PbrShadingModel.StandardSurface : PbrShadingModel.Universal;
-            var converted = SwatchRenderer.Render(surface, target, textures, settings.Swatch);
+            var converted = SwatchRenderer.Render(graph, textures, settings.Swatch);
             var source = settings.Sources.Render(sourceMaterial, textures, settings.Swatch);
             var difference = source != null ? AppearanceDifference.Compare(source, converted) : null;
             var diagnostics = new DiagnosticBag();

@@ -1,6 +1,5 @@
 using System;
 using System.IO;
-using MaterialConverter.Interpretation;
 using MaterialConverter.Model.Options;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
@@ -53,7 +52,7 @@ namespace MaterialConverter.Preview
             var mapKd = m.FindTexture("map_Kd");
             if (decal != null && mapKd != null)
                 material.Diffuse = SurfaceInput.Decal(Color(m.Find("Kd")) ?? new[] { k_DefaultDiffuse, k_DefaultDiffuse, k_DefaultDiffuse },
-                    TextureReferences.From(mapKd, ColorSpace.Srgb), TextureReferences.From(decal, ColorSpace.Linear), ValueOrigin.Default);
+                    Reference(mapKd, ColorSpace.Srgb), Reference(decal, ColorSpace.Linear), ValueOrigin.Default);
             material.Dissolve = Dissolve(m, false);
             return material;
         }
@@ -88,7 +87,7 @@ namespace MaterialConverter.Preview
                 s.Opacity = null;
             }
             var norm = m.FindTexture("norm");
-            if (norm != null) s.Normal = new NormalMapInput(TextureReferences.From(norm, ColorSpace.Linear), (float)norm.Strength, NormalConvention.OpenGl, ValueOrigin.Default);
+            if (norm != null) s.Normal = new NormalMapInput(Reference(norm, ColorSpace.Linear), (float)norm.Strength, NormalConvention.OpenGl, ValueOrigin.Default);
             s.Bump = Bump(m);
             return s;
         }
@@ -99,7 +98,7 @@ namespace MaterialConverter.Preview
             var constant = Numbers(m.Find(name)) ?? fallback;
             var map = m.FindTexture(slot);
             if (map == null) return constant == null ? null : Input(constant);
-            var texture = TextureReferences.From(map, space);
+            var texture = Reference(map, space);
             return constant == null ? SurfaceInput.FromTexture(texture, ValueOrigin.Default) : SurfaceInput.Product(constant, texture, ValueOrigin.Default);
         }
 
@@ -107,7 +106,7 @@ namespace MaterialConverter.Preview
         private static SurfaceInput? Replaced(SourceMaterial m, string name, string slot, ColorSpace space)
         {
             var map = m.FindTexture(slot);
-            if (map != null) return SurfaceInput.FromTexture(TextureReferences.From(map, space), ValueOrigin.Default);
+            if (map != null) return SurfaceInput.FromTexture(Reference(map, space), ValueOrigin.Default);
             var constant = Numbers(m.Find(name));
             return constant == null ? null : Input(constant);
         }
@@ -121,7 +120,7 @@ namespace MaterialConverter.Preview
             var map = m.FindTexture("map_d");
             if (map == null) return value.HasValue && value.Value < 1 ? SurfaceInput.Scalar(Math.Max(0, value.Value), ValueOrigin.Default) : null;
             var channel = map.Channel != TextureChannel.Default ? map.Channel : AlphaChannel(map.PathAsWritten);
-            var texture = TextureReferences.From(map, ColorSpace.Linear, channel);
+            var texture = SourceTextures.Reference(map, ColorSpace.Linear, channel);
             return value.HasValue && !mapReplaces ? SurfaceInput.Product(new[] { value.Value }, texture, ValueOrigin.Default) : SurfaceInput.FromTexture(texture, ValueOrigin.Default);
         }
 
@@ -136,8 +135,15 @@ namespace MaterialConverter.Preview
         {
             var bump = m.FindTexture("bump");
             if (bump == null) return null;
-            return new BumpInput(TextureReferences.From(bump, ColorSpace.Linear), (float)(k_BumpHeight * bump.Strength), ValueOrigin.Default);
+            return new BumpInput(Reference(bump, ColorSpace.Linear), (float)(k_BumpHeight * bump.Strength), ValueOrigin.Default);
         }
+
+        /// <summary>
+        /// A map as the MTL specification reads it: -imfchan "specifies the channel used to create a scalar or bump texture",
+        /// so a colour map (map_Kd, map_Ks, map_Ke, all sRGB) is read whole whatever channel it names.
+        /// </summary>
+        private static TextureReference Reference(SourceTexture map, ColorSpace space)
+            => SourceTextures.Reference(map, space, space == ColorSpace.Srgb ? TextureChannel.Default : map.Channel);
 
         private static SurfaceInput? Constant(SourceMaterial m, string name)
         {

@@ -6,7 +6,8 @@ using MaterialConverter.Model.Surface;
 namespace MaterialConverter.Preview
 {
     /// <summary>
-    /// Tangent-space normal maps and height (bump) maps applied in the sphere's tangent frame. Bump heights are metres, as
+    /// Tangent-space normal maps and height (bump) maps applied in the sphere's tangent frame, each decoded in the colour space
+    /// it states (a data map is linear; a normal map an Octane graph reads at gamma 2.2 is drawn so). Bump heights are metres, as
     /// Octane's bumpHeight is: the slope is the height gradient in UV over the surface length of one unit of UV on a 10 cm ball.
     /// </summary>
     internal sealed class NormalPerturbation
@@ -21,13 +22,13 @@ namespace MaterialConverter.Preview
         {
             if (normal != null && !context.LeftOut(normal.Texture))
             {
-                m_Normal = new TextureSampler(normal.Texture.With(ColorSpace.Linear, TextureChannel.Default), context);
+                m_Normal = new TextureSampler(normal.Texture.With(normal.Texture.ColorSpace, TextureChannel.Default), context);
                 m_Strength = normal.Strength;
                 m_FlipGreen = normal.Convention == NormalConvention.DirectX;
             }
             if (bump != null && bump.Height != 0 && !context.LeftOut(bump.Texture))
             {
-                m_Bump = new TextureSampler(bump.Texture.With(ColorSpace.Linear, bump.Texture.Channel), context);
+                m_Bump = new TextureSampler(bump.Texture, context);
                 m_BumpHeight = bump.Height;
             }
         }

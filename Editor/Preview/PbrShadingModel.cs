@@ -1,21 +1,22 @@
+using MaterialConverter.Octane.Catalogue;
+
 namespace MaterialConverter.Preview
 {
     /// <summary>
     /// Which physically based model draws a <see cref="MaterialConverter.Model.Surface.SurfaceDescription"/>, and the defaults it gives inputs that
-    /// are not set. The converted side is always an Octane target; a PBR source is drawn with its own application's model.
+    /// are not set. The converted side is an Octane material read from its graph (<see cref="OctaneGraphAppearance"/>); a PBR
+    /// source is drawn with its own application's model.
     /// </summary>
     public sealed class PbrShadingModel
     {
         /// <summary>
-        /// Octane Universal material as the graph builder writes it: GGX (energy preserving), Lambertian diffuse, Fresnel
-        /// from the dielectric IOR scaled by the specular pin, no specular tint; defaults from the node definition (albedo 0.7, roughness 0.0632, IOR 1.5).
+        /// Octane's Universal material with the BSDF the graph builder selects (GGX energy preserving) and its default Lambertian
+        /// diffuse: Fresnel from the dielectric IOR scaled by the specular pin, no specular tint, the albedo and the transmission
+        /// separate colours; defaults are the catalogue's pin defaults (albedo, roughness).
         /// </summary>
         public static readonly PbrShadingModel Universal = new PbrShadingModel(
-            "Octane Universal material (GGX energy preserving, Lambert)", DiffuseModel.Lambert, true, false, 0.7f, 0.0632f, true);
-
-        /// <summary>Octane Standard surface as the builder writes it: as Universal, but keeping the specular colour.</summary>
-        public static readonly PbrShadingModel StandardSurface = new PbrShadingModel(
-            "Octane Standard surface (GGX energy preserving, Lambert)", DiffuseModel.Lambert, true, true, 0.8f, 0.2f, true);
+            "Octane Universal material (GGX energy preserving, Lambert)", DiffuseModel.Lambert, true, false,
+            UniversalDefault("albedo"), UniversalDefault("roughness"), true, true);
 
         /// <summary>Blender's Principled BSDF, which reads the MTL PBR extension: multiscatter GGX, Lambert, base 0.8, roughness 0.5.</summary>
         public static readonly PbrShadingModel Principled = new PbrShadingModel(
@@ -30,7 +31,7 @@ namespace MaterialConverter.Preview
             "glTF 2.0 metal-rough BRDF (GGX energy compensated, Lambert)", DiffuseModel.Lambert, true, true, 1f, 1f, true);
 
         public PbrShadingModel(string name, DiffuseModel diffuse, bool energyPreserving, bool keepsSpecularColor,
-            float defaultBase, float defaultRoughness, bool honoursOpacityCutoff)
+            float defaultBase, float defaultRoughness, bool honoursOpacityCutoff, bool separateTransmission = false)
         {
             Name = name;
             Diffuse = diffuse;
@@ -39,6 +40,7 @@ namespace MaterialConverter.Preview
             DefaultBase = defaultBase;
             DefaultRoughness = defaultRoughness;
             HonoursOpacityCutoff = honoursOpacityCutoff;
+            SeparateTransmission = separateTransmission;
         }
 
         public string Name { get; }
@@ -52,9 +54,17 @@ namespace MaterialConverter.Preview
         public float DefaultRoughness { get; }
         /// <summary>Whether <see cref="MaterialConverter.Model.Surface.SurfaceDescription.OpacityCutoff"/> cuts hard (glTF MASK; Octane through the builder's Comparison node) or opacity stays soft.</summary>
         public bool HonoursOpacityCutoff { get; }
+        /// <summary>
+        /// Whether the base colour and the transmission are separate layers (Universal's albedo and transmission pins) instead of
+        /// the transmission weight taking its share of the base (Standard Surface, OpenPBR, glTF).
+        /// </summary>
+        public bool SeparateTransmission { get; }
 
-        public PbrShadingModel WithDiffuse(DiffuseModel diffuse)
-            => new PbrShadingModel(Name.Replace("Lambert", diffuse == DiffuseModel.OrenNayar ? "Oren-Nayar" : "Lambert"), diffuse, EnergyPreserving,
-                KeepsSpecularColor, DefaultBase, DefaultRoughness, HonoursOpacityCutoff);
+        /// <summary>A grey default of a Universal material pin, from the catalogue (which the catalogue tests check against the node definitions).</summary>
+        private static float UniversalDefault(string pin)
+        {
+            var value = OctanePinReader.DefaultOf(OctaneNodeTypes.Universal, pin) ?? throw new System.Collections.Generic.KeyNotFoundException("Universal material has no default for '" + pin + "'.");
+            return value.Length >= 3 ? (value[0] + value[1] + value[2]) / 3 : value[0];
+        }
     }
 }

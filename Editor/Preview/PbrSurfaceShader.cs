@@ -18,12 +18,14 @@ namespace MaterialConverter.Preview
         private readonly ChannelSampler m_TransWeight, m_TransColor;
         private readonly ChannelSampler m_CoatWeight, m_CoatColor, m_CoatRough, m_CoatIor;
         private readonly ChannelSampler m_SheenWeight, m_SheenColor, m_SheenRough;
-        private readonly ChannelSampler m_Emission, m_EmissionStrength, m_Opacity;
+        private readonly ChannelSampler m_Emission, m_EmissionStrength, m_Opacity, m_DiffuseRough;
+        private readonly bool m_OrenNayar;
         private readonly bool m_HasTransmission, m_ThinWalled, m_HasCoat, m_HasSheen, m_HasEmission, m_HasOpacity;
         private readonly float? m_Cutoff;
         private readonly NormalPerturbation m_Normals;
 
-        public PbrSurfaceShader(SurfaceDescription s, PbrShadingModel model, PreviewContext context)
+        /// <param name="diffuseRoughness">The Oren-Nayar roughness when the model draws the diffuse so; absent or 0 is Lambert.</param>
+        public PbrSurfaceShader(SurfaceDescription s, PbrShadingModel model, PreviewContext context, SurfaceInput? diffuseRoughness = null)
         {
             m_Model = model;
             m_Base = ChannelSampler.For(s.BaseColor, model.DefaultBase, context);
@@ -53,6 +55,8 @@ namespace MaterialConverter.Preview
             m_Opacity = ChannelSampler.For(s.Opacity, 1f, context);
             m_Cutoff = model.HonoursOpacityCutoff ? s.OpacityCutoff : null;
             m_Normals = new NormalPerturbation(s.Normal, s.Bump, context);
+            m_OrenNayar = model.Diffuse == DiffuseModel.OrenNayar && diffuseRoughness != null && (diffuseRoughness.Texture != null || diffuseRoughness.ScalarOr(0) > 0);
+            m_DiffuseRough = ChannelSampler.For(diffuseRoughness, 0f, context);
 
             if (s.SpecularAnisotropy != null && s.SpecularAnisotropy.ScalarOr(0) != 0) context.Note("anisotropy drawn as isotropic");
             if (s.ThinFilmThickness != null) context.Note("thin film not drawn");
@@ -89,7 +93,8 @@ namespace MaterialConverter.Preview
             var compensation = m_Model.EnergyPreserving ? Vector3.One + f0 * (1 / Math.Max(env.X + env.Y, 0.05f) - 1) : Vector3.One;
             var dielectricAlbedo = Average(f0Dielectric) * env.X + Average(f90Dielectric) * env.Y;
             var under = (1 - metal) * Math.Max(0, 1 - dielectricAlbedo);
-            var diffuse = baseColor * (under * (1 - transWeight));
+            var diffuse = baseColor * (under * (m_Model.SeparateTransmission ? 1 : 1 - transWeight));
+            var sigma = m_OrenNayar ? ValueMath.Clamp01(m_DiffuseRough.Scalar(u, v)) : 0;
 
             var coat = Vector3.Zero;
             var coatF0 = 0f;
@@ -109,7 +114,6 @@ namespace MaterialConverter.Preview
             var lobe = new GgxLobe(Math.Max(alpha, SwatchScene.LightAlpha), nv);
             var coatLobe = m_HasCoat ? new GgxLobe(Math.Max(coatAlpha, SwatchScene.LightAlpha), nv) : default;
             var specular = f90 - f0;
-            var orenNayar = m_Model.Diffuse == DiffuseModel.OrenNayar;
             for (var i = 0; i < SwatchScene.LightDirections.Length; i++)
             {
                 var l = SwatchScene.LightDirections[i];
@@ -120,7 +124,7 @@ namespace MaterialConverter.Preview
                 var nh = Math.Max(Vector3.Dot(n, h), 0);
                 var schlick = Brdf.SchlickWeight(Math.Max(Vector3.Dot(view, h), 0));
                 var fresnel = f0 + specular * schlick;
-                var diffuseTerm = orenNayar ? Brdf.OrenNayar(n, l, view, nl, nv, rough) : 1f;
+                var diffuseTerm = m_OrenNayar ? Brdf.OrenNayar(n, l, view, nl, nv, sigma) : 1f;
                 layer += e * (diffuse * diffuseTerm + fresnel * compensation * lobe.Evaluate(nh, nl));
                 if (m_HasCoat)
                 {

@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using MaterialConverter.Model.Surface;
+using MaterialConverter.Octane.Graph;
 
 namespace MaterialConverter.Preview
 {
@@ -11,11 +12,24 @@ namespace MaterialConverter.Preview
     /// </summary>
     public static class SwatchRenderer
     {
-        /// <summary>The converted side: <paramref name="surface"/> as Octane's Universal material shades it.</summary>
+        /// <summary>The converted side: the material of a built Octane graph, read back from its pins (<see cref="OctaneGraphAppearance"/>).</summary>
+        public static Swatch Render(OctaneGraph graph, ITextureSource textures, SwatchOptions? options = null)
+            => Render(OctaneGraphAppearance.Read(graph), textures, options);
+
+        /// <summary>A converted material as read from its graph, with what the reading could not draw in the swatch's notes.</summary>
+        public static Swatch Render(ConvertedAppearance appearance, ITextureSource textures, SwatchOptions? options = null)
+        {
+            options = options ?? new SwatchOptions();
+            var context = new PreviewContext(textures, options);
+            foreach (var note in appearance.Notes) context.Note(note);
+            return Draw(new PbrSurfaceShader(appearance.Surface, appearance.Model, context, appearance.DiffuseRoughness), context, options);
+        }
+
+        /// <summary><paramref name="surface"/> drawn with Octane Universal's BSDF and the catalogue's Universal defaults (<see cref="PbrShadingModel.Universal"/>).</summary>
         public static Swatch Render(SurfaceDescription surface, ITextureSource textures, SwatchOptions? options = null)
             => Render(surface, PbrShadingModel.Universal, textures, options);
 
-        /// <summary><paramref name="surface"/> drawn with a chosen PBR model (an Octane target, or a PBR source's own model).</summary>
+        /// <summary><paramref name="surface"/> drawn with a chosen PBR model (a PBR source's own model, or an Octane BSDF).</summary>
         public static Swatch Render(SurfaceDescription surface, PbrShadingModel model, ITextureSource textures, SwatchOptions? options = null)
         {
             options = options ?? new SwatchOptions();

@@ -14,7 +14,7 @@ namespace MaterialConverter.Benchmarks
 {
     /// <summary>
     /// One 128 x 128 swatch pair with textures (target: at most 5 ms on one core): a classic MTL material with map_Kd,
-    /// map_Ks, map_d and bump drawn as Blinn-Phong, and its conversion drawn as Universal, plus the CIEDE2000 comparison.
+    /// map_Ks, map_d and bump drawn as Blinn-Phong, and its conversion drawn as Universal from the built graph, plus the CIEDE2000 comparison.
     /// Textures are 512 x 512 procedural images, already decoded (decoding is once per file per run, not per swatch).
     /// </summary>
     [MemoryDiagnoser]
@@ -39,7 +39,7 @@ namespace MaterialConverter.Benchmarks
         public int RenderPair()
         {
             var source = SourceSwatchRenderer.Default.Render(m_Result.Source, m_Textures, m_Settings.Swatch)!;
-            var converted = SwatchRenderer.Render(m_Result.Surface, m_Textures, m_Settings.Swatch);
+            var converted = SwatchRenderer.Render(m_Result.Build.Graph, m_Textures, m_Settings.Swatch);
             return source.Rgba[0] + converted.Rgba[0];
         }
 

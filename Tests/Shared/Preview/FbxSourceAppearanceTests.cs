@@ -9,6 +9,7 @@ using MaterialConverter.Model.Options;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
 using MaterialConverter.Model.Textures;
+using MaterialConverter.Octane.Graph;
 using MaterialConverter.Pipeline;
 using MaterialConverter.Preview;
 using MaterialConverter.Tests.Fbx;
@@ -287,6 +288,10 @@ namespace MaterialConverter.Tests.Preview
             }
         }
 
+        private static bool EmitsWithoutWeight(OctaneNode material)
+            => material.FindPin("emission")?.Source != null
+            && !(material.FindPin("emissionWeight")?.Source?.FindAttribute("value") is OctaneAttribute weight && weight.TryGetFloats(out var w) && w[0] > 0);
+
         /// <summary>
         /// A Standard Surface converted to Octane's Standard surface is the same model on both sides, so what is left is the
         /// interpretation: only the lobes neither side draws alike (subsurface, thin film, transmission) should differ.
@@ -302,7 +307,12 @@ namespace MaterialConverter.Tests.Preview
             {
                 var mean = result.Preview!.Difference!.Mean;
                 TestContext.WriteLine(mean.ToString("0.00") + "  '" + result.Source.Name + "' (" + file + ") -> " + result.Preview.Converted.Model);
-                Assert.That(mean, Is.LessThan(2), result.Source.Name + " in " + file);
+                // The converted swatch is what the graph says: Standard surface emits only with emissionWeight set
+                // (octane-conventions.md), so a graph that links an emission node without it must show the lost glow.
+                if (EmitsWithoutWeight(result.Build.Material))
+                    Assert.That(mean, Is.GreaterThan(result.Preview.Threshold), result.Source.Name + " in " + file + ": no emissionWeight, no glow");
+                else
+                    Assert.That(mean, Is.LessThan(2), result.Source.Name + " in " + file);
             }
         }
     }

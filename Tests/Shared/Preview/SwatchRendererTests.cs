@@ -1,5 +1,8 @@
 using System.Linq;
 using MaterialConverter.Model.Surface;
+using MaterialConverter.Octane.Building;
+using MaterialConverter.Octane.Catalogue;
+using MaterialConverter.Octane.Graph;
 using MaterialConverter.Preview;
 using NUnit.Framework;
 using static MaterialConverter.Tests.Preview.PreviewTestSupport;
@@ -59,7 +62,8 @@ namespace MaterialConverter.Tests.Preview
         [Test]
         public void GivenThinWalledTransmission_ThenTheBackdropShowsThroughTinted()
         {
-            var glass = Plastic(1, 1, 1, 0);
+            // Universal's albedo and transmission are separate layers: coloured glass has a black albedo (Octane's manual).
+            var glass = Plastic(0, 0, 0, 0);
             glass.TransmissionWeight = SurfaceInput.Scalar(1, Origin);
             glass.TransmissionColor = SurfaceInput.Color(0.2f, 1, 0.2f, Origin);
             glass.ThinWalled = true;
@@ -126,14 +130,25 @@ namespace MaterialConverter.Tests.Preview
         }
 
         [Test]
-        public void GivenOrenNayar_ThenARoughSphereIsFlatterThanLambert()
+        public void GivenAStandardSurfaceGraphWithDiffuseRoughness_ThenOrenNayarDrawsItFlatterThanLambert()
         {
-            var s = Plastic(0.8f, 0.8f, 0.8f, 1);
-            s.SpecularWeight = SurfaceInput.Scalar(0, Origin);
-            var lambert = SwatchRenderer.Render(s, PbrShadingModel.Universal, s_NoImages);
-            var oren = SwatchRenderer.Render(s, PbrShadingModel.Universal.WithDiffuse(DiffuseModel.OrenNayar), s_NoImages);
-            Assert.That(oren.Model, Does.Contain("Oren-Nayar"));
-            Assert.That(Difference(lambert, oren), Is.GreaterThan(1));
+            Swatch Draw(float diffuseRoughness)
+            {
+                var material = new OctaneNode(OctaneNodeTypes.StandardSurface, "matte");
+                material.SetPin("baseColor", OctaneValueNodes.Rgb(0.8f, 0.8f, 0.8f));
+                material.SetPin("base", OctaneValueNodes.Grayscale(1));
+                material.SetPin("specular", OctaneValueNodes.Grayscale(0));
+                material.SetPin("diffuseRoughness", OctaneValueNodes.Grayscale(diffuseRoughness));
+                var graph = new OctaneGraph("matte");
+                graph.Add(material);
+                return SwatchRenderer.Render(graph, s_NoImages);
+            }
+            var smooth = Draw(0);
+            var rough = Draw(1);
+            Assert.That(rough.Model, Does.Contain("Oren-Nayar"), "Standard surface's default diffuse BSDF (catalogue)");
+            Assert.That(Difference(smooth, rough), Is.GreaterThan(1));
+            var lambert = SwatchRenderer.Render(new SurfaceDescription("matte") { BaseColor = SurfaceInput.Color(0.8f, 0.8f, 0.8f, Origin), SpecularWeight = SurfaceInput.Scalar(0, Origin) }, s_NoImages);
+            Assert.That(Difference(smooth, lambert), Is.LessThan(0.01), "Oren-Nayar at roughness 0 is Lambert");
         }
 
         [Test]
