@@ -128,7 +128,7 @@ namespace MaterialConverter.Preview
                 return null;
             }
             var value = Image(source, true, Where(node, pin));
-            return value == null ? null : new NormalMapInput(value.Texture!, value.ConstantOr(1), convention, Origin);
+            return value == null ? null : new NormalMapInput(value.Texture!, value.Factor, convention, Origin);
         }
 
         /// <summary>A bump map (linked image) and the height a value of 1 stands for (<paramref name="heightPin"/>), scaled by any constant on the way.</summary>
@@ -143,7 +143,7 @@ namespace MaterialConverter.Preview
                 Note(Where(node, pin) + ": a masked bump map is not drawn");
                 return null;
             }
-            return new BumpInput(value.Texture, Float(node, heightPin) * value.ConstantOr(1), Origin);
+            return new BumpInput(value.Texture, Float(node, heightPin) * value.Factor, Origin);
         }
 
         /// <summary>What a node outputs, or null (noted) when it is not a texture the shader can draw.</summary>

@@ -31,6 +31,9 @@ namespace MaterialConverter.Preview
             return Constant.Length == 1 ? Constant[0] : (Constant[0] + Constant[1] + Constant[2]) / 3f;
         }
 
+        /// <summary>The constant factor's mean, 1 without one: how much the value scales its image.</summary>
+        public float Factor => Constant == null || Constant.Length == 0 ? 1 : Constant.Length == 1 ? Constant[0] : (Constant[0] + Constant[1] + Constant[2]) / 3f;
+
         /// <summary>True when the value is a constant whose every component is <paramref name="value"/>.</summary>
         public bool Is(float value)
         {

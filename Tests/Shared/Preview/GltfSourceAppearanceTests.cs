@@ -193,6 +193,30 @@ namespace MaterialConverter.Tests.Preview
 
         // ---- KHR_texture_transform ----
 
+        /// <summary>
+        /// The swatch's V-up placement sends every point where the extension's own V-down map does: uv' = T R S uv with
+        /// R = [cos r, sin r; -sin r, cos r] applied to (u, 1 - v), read back as v' = 1 - y'.
+        /// </summary>
+        [TestCase(0.25, 0.5, 0.6, 2.0, 0.5)]
+        [TestCase(0, 0, 0, 1, 1)]
+        [TestCase(-0.3, 1.2, -2.1, 0.7, 3)]
+        public void GivenATextureTransform_ThenTheSwatchPlacementMatchesTheExtensionsMapInGltfUvs(double ox, double oy, double r, double sx, double sy)
+        {
+            var t = GltfSourceValues.Placement(ox, oy, r, sx, sy);
+            var radians = t.RotationDegrees * Math.PI / 180;
+            foreach (var (u, v) in new[] { (0.0, 0.0), (1.0, 0.0), (0.3, 0.8), (0.9, 0.45) })
+            {
+                double x = sx * u, y = sy * (1 - v);
+                var gltfU = Math.Cos(r) * x + Math.Sin(r) * y + ox;
+                var gltfV = -Math.Sin(r) * x + Math.Cos(r) * y + oy;
+                // UvTransform: scale, then a counter-clockwise rotation, then the offset (TextureSampler's texel map).
+                var swatchU = Math.Cos(radians) * t.ScaleU * u - Math.Sin(radians) * t.ScaleV * v + t.OffsetU;
+                var swatchV = Math.Sin(radians) * t.ScaleU * u + Math.Cos(radians) * t.ScaleV * v + t.OffsetV;
+                Assert.That(swatchU, Is.EqualTo(gltfU).Within(1e-5), "u at " + u + ", " + v);
+                Assert.That(swatchV, Is.EqualTo(1 - gltfV).Within(1e-5), "v at " + u + ", " + v);
+            }
+        }
+
         /// <summary>An 8 x 8 image: red top half and blue bottom half, or red left half and blue right half.</summary>
         private static TextureImage Halves(bool leftRight)
         {
