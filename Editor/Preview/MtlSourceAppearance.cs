@@ -16,6 +16,9 @@ namespace MaterialConverter.Preview
     {
         /// <summary>Blender's importers use 0.8 when Kd is missing; so does every swatch of an MTL without one.</summary>
         private const float k_DefaultDiffuse = 0.8f;
+        /// <summary>Blender's Principled BSDF defaults for what the extension has no statement for: Coat Roughness 0.03, Sheen Roughness 0.5 (Blender 4).</summary>
+        private const float k_CoatRoughness = 0.03f;
+        private const float k_SheenRoughness = 0.5f;
         /// <summary>The bump height a map value of 1 stands for (Octane's default bumpHeight), scaled by -bm.</summary>
         private const float k_BumpHeight = 0.001f;
 
@@ -73,8 +76,9 @@ namespace MaterialConverter.Preview
             var ni = m.Find("Ni");
             if (ni != null && ni.Value.Scalar() > 1) s.SpecularIor = SurfaceInput.Scalar((float)ni.Value.Scalar(), ValueOrigin.Default);
             s.SheenWeight = Replaced(m, "Ps", "map_Ps", ColorSpace.Linear);
+            if (s.SheenWeight != null) s.SheenRoughness = SurfaceInput.Scalar(k_SheenRoughness, ValueOrigin.Default);
             s.CoatWeight = Replaced(m, "Pc", "map_Pc", ColorSpace.Linear);
-            s.CoatRoughness = Replaced(m, "Pcr", "map_Pcr", ColorSpace.Linear);
+            s.CoatRoughness = Replaced(m, "Pcr", "map_Pcr", ColorSpace.Linear) ?? (s.CoatWeight != null ? SurfaceInput.Scalar(k_CoatRoughness, ValueOrigin.Default) : null);
             s.EmissionColor = Replaced(m, "Ke", "map_Ke", ColorSpace.Srgb);
             s.Opacity = Dissolve(m, true);
             var illum = m.Find("illum");

@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
 using MaterialConverter.Octane.Catalogue;
@@ -20,6 +21,9 @@ namespace MaterialConverter.Preview
         /// <summary>Deeper chains than any material graph needs are cut, so a linked cycle in a file read from disk ends.</summary>
         private const int k_MaxDepth = 24;
 
+        /// <summary>Where every value read back comes from.</summary>
+        public static readonly ValueOrigin Origin = new ValueOrigin("Octane graph", SourceLocation.None);
+
         private readonly List<string> m_Notes;
         private int m_Depth;
 
@@ -28,8 +32,6 @@ namespace MaterialConverter.Preview
             m_Notes = notes;
         }
 
-        public static readonly ValueOrigin Origin = new ValueOrigin("Octane graph", MaterialConverter.Model.Diagnostics.SourceLocation.None);
-
         /// <summary>The catalogue's default of a pin as numbers (enum and bool defaults too), or null for a link pin or an unknown one.</summary>
         public static float[]? DefaultOf(int nodeType, string pin)
         {
@@ -37,6 +39,7 @@ namespace MaterialConverter.Preview
             return text != null && OctaneText.TryParseFloats(text, out var values) && values.Length > 0 ? values : null;
         }
 
+        /// <summary>Records, once, something of the graph the swatch does not draw as Octane would.</summary>
         public void Note(string note)
         {
             if (!m_Notes.Contains(note)) m_Notes.Add(note);

@@ -42,12 +42,14 @@ namespace MaterialConverter.Preview
             m_HasCoat = s.CoatWeight != null;
             m_CoatWeight = ChannelSampler.For(s.CoatWeight, 0f, context);
             m_CoatColor = ChannelSampler.For(s.CoatColor, 1f, context);
-            m_CoatRough = ChannelSampler.For(s.CoatRoughness, 0.0632f, context);
+            // Fallbacks for a model that leaves an input out are glTF's extension defaults (smooth coat and sheen, IOR 1.5);
+            // each reader gives its own application's values, the converted side the catalogue's.
+            m_CoatRough = ChannelSampler.For(s.CoatRoughness, 0f, context);
             m_CoatIor = ChannelSampler.For(s.CoatIor, 1.5f, context);
             m_HasSheen = s.SheenWeight != null || s.SheenColor != null;
             m_SheenWeight = ChannelSampler.For(s.SheenWeight, 1f, context);
             m_SheenColor = ChannelSampler.For(s.SheenColor, 1f, context);
-            m_SheenRough = ChannelSampler.For(s.SheenRoughness, 0.2f, context);
+            m_SheenRough = ChannelSampler.For(s.SheenRoughness, 0f, context);
             m_HasEmission = s.EmissionColor != null;
             m_Emission = ChannelSampler.For(s.EmissionColor, 0f, context);
             m_EmissionStrength = ChannelSampler.For(s.EmissionStrength, 1f, context);

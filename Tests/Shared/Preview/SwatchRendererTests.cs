@@ -171,6 +171,7 @@ namespace MaterialConverter.Tests.Preview
             var velvet = Plastic(0.3f, 0.02f, 0.1f, 0.8f);
             velvet.SheenWeight = SurfaceInput.Scalar(1, Origin);
             velvet.SheenColor = SurfaceInput.Color(1, 1, 1, Origin);
+            velvet.SheenRoughness = SurfaceInput.Scalar(0.3f, Origin);
             Assert.That(Difference(SwatchRenderer.Render(velvet, s_NoImages), SwatchRenderer.Render(Plastic(0.3f, 0.02f, 0.1f, 0.8f), s_NoImages)), Is.GreaterThan(2));
         }
 
