@@ -19,6 +19,10 @@ namespace MaterialConverter.Preview
             s.Bump = pins.Bump(material, "bump", "bumpHeight");
             s.Normal = pins.Normal(material, "normal");
             Displacement(material, pins, s);
+            // A medium (volume absorption or scattering) and a material layer change the look, and the swatch has neither.
+            foreach (var pin in new[] { "medium", "layer" })
+                if (pins.Source(material, pin) is OctaneNode linked)
+                    pins.Note(OctanePinReader.Where(material, pin) + ": the " + OctanePinReader.NameOf(linked.Type) + " is not drawn");
         }
 
         /// <summary>

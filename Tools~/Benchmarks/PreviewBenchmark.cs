@@ -43,6 +43,9 @@ namespace MaterialConverter.Benchmarks
             return source.Rgba[0] + converted.Rgba[0];
         }
 
+        [Benchmark(Description = "the converted material read back from its built graph")]
+        public int ReadGraph() => OctaneGraphAppearance.Read(m_Result.Build.Graph).Notes.Count;
+
         [Benchmark(Description = "128x128 pair with 4 textures + CIEDE2000 difference")]
         public double PreviewMaterial() => m_Result.AddPreview(m_Textures, m_Settings).Difference!.Mean;
     }

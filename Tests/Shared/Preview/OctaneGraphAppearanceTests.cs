@@ -239,11 +239,13 @@ namespace MaterialConverter.Tests.Preview
             correction.Connect("texture", Image(graph, "/t/a.png", 2.2f));
             material.Connect("albedo", correction);
             material.Connect("roughness", graph.Add(new OctaneNode(4242, "future node")));
+            material.Connect("medium", graph.Add(new OctaneNode(58, "absorption medium")));
 
             var read = OctaneGraphAppearance.Read(graph);
             Assert.That(read.Surface.BaseColor!.Constant, Is.EqualTo(CatalogueDefault(OctaneNodeTypes.Universal, "albedo")));
             Assert.That(read.Notes, Has.Some.Contains("'albedo': the Color correction node is not drawn"));
             Assert.That(read.Notes, Has.Some.Contains("'roughness': the node type 4242 node is not drawn"));
+            Assert.That(read.Notes, Has.Some.Contains("'medium': the node type 58 is not drawn"), "a medium changes the look");
         }
 
         [Test]
