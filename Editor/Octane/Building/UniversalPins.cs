@@ -103,12 +103,17 @@ namespace MaterialConverter.Octane.Building
                 pins.NoPin("subsurface", s.SubsurfaceWeight, k_Target, "dropped; Universal scatters through a medium, which needs a scale only a render can check");
         }
 
-        /// <summary>Base colour x base weight; glass keeps only the part of the albedo that is not transmitted.</summary>
+        /// <summary>
+        /// Base colour x base weight; glass keeps only the part of the albedo that is not transmitted. Only the dielectric
+        /// part transmits (glTF, OpenPBR): on a metal the albedo is the reflection's colour and stays, so a constant metalness
+        /// scales the darkening down; a mapped one cannot per texel and leaves the dielectric rule.
+        /// </summary>
         private static SurfaceInput? Albedo(SurfaceDescription s, float transmission, SurfaceInput? transmissionInput)
         {
             var color = s.BaseColor;
             var weight = s.BaseWeight?.ScalarOr(1) ?? 1;
-            var factor = weight * (1 - ValueMath.Clamp01(transmission));
+            var metal = s.Metalness != null && s.Metalness.Texture == null ? ValueMath.Clamp01(s.Metalness.ScalarOr(0)) : 0;
+            var factor = weight * (1 - ValueMath.Clamp01(transmission) * (1 - metal));
             if (color == null)
                 return factor == 1 ? null : SurfaceInput.Color(0.8f * factor, 0.8f * factor, 0.8f * factor, s.BaseWeight?.Origin ?? transmissionInput!.Origin);
             return factor == 1 ? color : Scaled(color, factor);

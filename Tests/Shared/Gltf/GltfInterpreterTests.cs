@@ -374,7 +374,7 @@ namespace MaterialConverter.Tests.Gltf
         [Test]
         public void GivenKhrMaterialsDiffuseTransmission_WhenInterpreted_ThenThinWalledSubsurfaceBecomesDiffuseThinWallTransmission()
         {
-            var s = Interpret("{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.5,0.5,1]},\"extensions\":{\"KHR_materials_diffuse_transmission\":"
+            var s = Interpret("{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.5,0.5,1],\"metallicFactor\":0},\"extensions\":{\"KHR_materials_diffuse_transmission\":"
                               + "{\"diffuseTransmissionFactor\":0.25,\"diffuseTransmissionColorFactor\":[0.2,0.9,0.2]}}}");
 
             Assert.That(s.SubsurfaceWeight!.Constant, Is.EqualTo(new[] { 0.25f }));

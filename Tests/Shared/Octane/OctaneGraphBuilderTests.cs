@@ -151,6 +151,21 @@ namespace MaterialConverter.Tests.Octane
             Assert.That(material.FindPin("opacity"), Is.Null, "glass is not a cut-out");
         }
 
+        [TestCase(1f, 0.8f)]
+        [TestCase(0.5f, 0.5f)]
+        [TestCase(0f, 0.2f)]
+        public void GivenTransmissionOnAMetal_WhenBuiltAsUniversal_ThenOnlyTheDielectricPartDarkensTheAlbedo(float metallic, float albedo)
+        {
+            var s = new SurfaceDescription("metal glass")
+            {
+                BaseColor = SurfaceInput.Color(0.8f, 0.8f, 0.8f, s_Origin),
+                Metalness = SurfaceInput.Scalar(metallic, s_Origin),
+                TransmissionWeight = SurfaceInput.Scalar(0.75f, s_Origin),
+            };
+            var material = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material;
+            Assert.That(Value(material.FindPin("albedo")!.Inline!)[0], Is.EqualTo(albedo).Within(1e-6), "0.8 x (1 - 0.75 x (1 - metallic)): a metal's albedo is its reflection");
+        }
+
         [Test]
         public void GivenEmissionBumpDisplacement_WhenBuilt_ThenDedicatedNodesAreLinked()
         {
