@@ -10,7 +10,8 @@ namespace MaterialConverter.UnityYaml
     /// <summary>
     /// The TextureImporter settings of a texture's .meta that change how Unity samples it: sRGBTexture (mipmaps.sRGBTexture; a
     /// top-level linearTexture in old files), textureSettings.wrapU / wrapV (or the older single wrapMode), textureType
-    /// (1 = Normal map) and bumpmap.flipGreenChannel (a DirectX normal map Unity flips on import).
+    /// (1 = Normal map), bumpmap.flipGreenChannel (a DirectX normal map Unity flips on import), and bumpmap.convertToNormalMap
+    /// with heightScale (a grayscale height map Unity turns into normals on import).
     /// </summary>
     internal static class UnityTextureImporter
     {
@@ -46,6 +47,10 @@ namespace MaterialConverter.UnityYaml
             }
             var flip = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "flipGreenChannel"));
             if (flip != null) texture.FlipGreenChannel = flip.Value != 0;
+            var fromGrayscale = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "convertToNormalMap"));
+            if (fromGrayscale != null) texture.ConvertToNormalMap = fromGrayscale.Value != 0;
+            var bumpiness = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "heightScale"));
+            if (bumpiness != null && !double.IsNaN(bumpiness.Value) && !double.IsInfinity(bumpiness.Value)) texture.HeightmapScale = bumpiness.Value;
             var wrapU = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "wrapU"));
             var wrapV = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "wrapV"));
             var wrap = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "wrapMode"));

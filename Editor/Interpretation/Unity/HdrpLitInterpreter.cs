@@ -100,7 +100,7 @@ namespace MaterialConverter.Interpretation.Unity
                 s.Displacement = new DisplacementInput(texture, amplitude, center, new ValueOrigin("_HeightMap x _HeightAmplitude about _HeightCenter", map.Location));
                 return;
             }
-            if (mode == 2 && s.Normal == null)
+            if (mode == 2 && s.Normal == null && s.Bump == null)
             {
                 s.Bump = new BumpInput(texture, amplitude, new ValueOrigin("_HeightMap x _HeightAmplitude", map.Location));
                 s.Diagnostics.Add(Severity.Approximated, UnityInterpretationCodes.Parallax, map.Location,

@@ -135,7 +135,7 @@ namespace MaterialConverter.Interpretation.Unity
             var map = i.Bound("_ParallaxMap", "_PARALLAXMAP");
             if (map == null) return;
             var height = i.Float("_Parallax", 0.02f);
-            if (i.Surface.Normal != null)
+            if (i.Surface.Normal != null || i.Surface.Bump != null)
             {
                 i.Diagnostics.Add(Severity.Lost, UnityInterpretationCodes.ParallaxUnused, map.Location,
                     map.Name + " '" + UnityInputs.Describe(map) + "' only feeds Unity's parallax offset (a view-dependent UV shift), and the normal map already shapes the surface.",

@@ -194,14 +194,38 @@ namespace MaterialConverter.Interpretation.Unity
 
         /// <summary>
         /// A tangent-space normal map: Unity's convention is OpenGL (Y+), and its importer's flipGreenChannel marks a DirectX
-        /// file it flips on import; scale is the strength.
+        /// file it flips on import; scale is the strength. A file imported with Create from Grayscale is a height map that
+        /// Unity turns into normals: it becomes the surface's bump instead, and null is returned.
         /// </summary>
         public NormalMapInput? Normal(UnityTextureProperty? map, string scaleName, string? tilingFrom)
         {
             if (map == null) return null;
+            if (map.ConvertToNormalMap == true)
+            {
+                HeightAsBump(map, scaleName, tilingFrom);
+                return null;
+            }
             return new NormalMapInput(Texture(map, ColorSpace.Linear, TextureChannel.Default, tilingFrom), Float(scaleName, 1),
                 map.FlipGreenChannel == true ? NormalConvention.DirectX : NormalConvention.OpenGl, new ValueOrigin(map.Name, map.Location),
                 map.FlipGreenChannel.HasValue);
+        }
+
+        /// <summary>
+        /// Unity derives the normals from the height's slope per texel, scaled by the importer's Bumpiness (heightmapScale,
+        /// default 0.25) and the material's normal scale; Octane's bump height is in metres. Bumpiness 0.25 and scale 1 are
+        /// Octane's default bump height, and each scales it in proportion; the texel size Unity's slope depends on is unknown.
+        /// </summary>
+        private void HeightAsBump(UnityTextureProperty map, string scaleName, string? tilingFrom)
+        {
+            const double unityDefaultBumpiness = 0.25;
+            var bumpiness = map.HeightmapScale ?? unityDefaultBumpiness;
+            var scale = Float(scaleName, 1);
+            var height = (float)(HeightScales.Bump * bumpiness / unityDefaultBumpiness * scale);
+            Surface.Bump = new BumpInput(Texture(map, ColorSpace.Linear, TextureChannel.Default, tilingFrom), height,
+                new ValueOrigin(map.Name + " (Create from Grayscale, Bumpiness " + F((float)bumpiness) + ") x " + scaleName, map.Location));
+            Diagnostics.Add(Severity.Approximated, UnityInterpretationCodes.HeightInNormalSlot, map.Location,
+                map.Name + " '" + Describe(map) + "' is a height map that Unity turns into normals at import (Create from Grayscale" + (map.HeightmapScale == null ? "" : ", Bumpiness " + F((float)bumpiness)) + ").",
+                "used it as a bump map of height " + F(height) + " m (Octane's default bump height x Bumpiness / 0.25 x " + scaleName + " " + F(scale) + "); Unity's slope is per texel, so compare the strength in a render");
         }
 
         /// <summary>Occlusion maps darken ambient light only: Octane traces it, and neither target has an input for a baked one.</summary>

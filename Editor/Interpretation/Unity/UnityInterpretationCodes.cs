@@ -60,5 +60,7 @@ namespace MaterialConverter.Interpretation.Unity
         public const string ReflectionSwitch = "UMAT123";
         /// <summary>Highlights and reflections are both off: the converted material does not reflect either.</summary>
         public const string ReflectionsOff = "UMAT124";
+        /// <summary>A height map in the normal-map slot (imported with Create from Grayscale): used as a bump map, its strength by proportion.</summary>
+        public const string HeightInNormalSlot = "UMAT125";
     }
 }

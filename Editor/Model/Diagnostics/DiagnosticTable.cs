@@ -273,6 +273,7 @@ namespace MaterialConverter.Model.Diagnostics
             Row("UMAT122", Approximated, Unity, Review),
             Row("UMAT123", Approximated, Unity),
             Row("UMAT124", Info, Unity),
+            Row("UMAT125", Approximated, Unity),
             Row("UMAT130", Approximated, Unity),
             Row("UMAT131", Lost, Unity),
             Row("UMAT132", Lost, Unity),

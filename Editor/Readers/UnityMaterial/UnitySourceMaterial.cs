@@ -32,6 +32,8 @@ namespace MaterialConverter.Readers.UnityMaterial
         public const string WrapVOption = "wrapV";
         public const string NormalMapOption = "normalMap";
         public const string FlipGreenOption = "flipGreenChannel";
+        public const string ConvertToNormalMapOption = "convertToNormalMap";
+        public const string HeightmapScaleOption = "heightScale";
         private const string k_Gamma = "gamma", k_Linear = "linear", k_Int = "int";
 
         public static SourceMaterial From(UnityMaterialSnapshot snapshot)
@@ -72,6 +74,8 @@ namespace MaterialConverter.Readers.UnityMaterial
                 if (t.WrapV != null) texture.Options.Add(new KeyValuePair<string, string>(WrapVOption, t.WrapV.Value.ToString()));
                 if (t.IsNormalMap != null) texture.Options.Add(new KeyValuePair<string, string>(NormalMapOption, t.IsNormalMap.Value ? "1" : "0"));
                 if (t.FlipGreenChannel != null) texture.Options.Add(new KeyValuePair<string, string>(FlipGreenOption, t.FlipGreenChannel.Value ? "1" : "0"));
+                if (t.ConvertToNormalMap != null) texture.Options.Add(new KeyValuePair<string, string>(ConvertToNormalMapOption, t.ConvertToNormalMap.Value ? "1" : "0"));
+                if (t.HeightmapScale != null) texture.Options.Add(new KeyValuePair<string, string>(HeightmapScaleOption, t.HeightmapScale.Value.ToString("R", CultureInfo.InvariantCulture)));
                 material.Textures.Add(texture);
             }
             material.Diagnostics.AddRange(snapshot.Diagnostics);
@@ -129,6 +133,10 @@ namespace MaterialConverter.Readers.UnityMaterial
                     case WrapVOption: slot.WrapV = (UnityTextureWrap)Enum.Parse(typeof(UnityTextureWrap), option.Value); break;
                     case NormalMapOption: slot.IsNormalMap = option.Value == "1"; break;
                     case FlipGreenOption: slot.FlipGreenChannel = option.Value == "1"; break;
+                    case ConvertToNormalMapOption: slot.ConvertToNormalMap = option.Value == "1"; break;
+                    case HeightmapScaleOption:
+                        if (double.TryParse(option.Value, NumberStyles.Float, CultureInfo.InvariantCulture, out var scale)) slot.HeightmapScale = scale;
+                        break;
                 }
             }
             return slot;

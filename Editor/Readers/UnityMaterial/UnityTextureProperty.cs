@@ -41,6 +41,13 @@ namespace MaterialConverter.Readers.UnityMaterial
         /// convention than Unity's Y+): true says the file is a DirectX (Y-) map; null when unknown.
         /// </summary>
         public bool? FlipGreenChannel { get; set; }
+        /// <summary>
+        /// TextureImporter convertToNormalmap ("Create from Grayscale"): the file is a height map Unity turns into normals at
+        /// import; null when unknown.
+        /// </summary>
+        public bool? ConvertToNormalMap { get; set; }
+        /// <summary>TextureImporter heightmapScale ("Bumpiness", default 0.25): the slope of those normals; null when unknown.</summary>
+        public double? HeightmapScale { get; set; }
 
         /// <summary>A slot with a texture assigned (Unity writes empty slots as fileID 0).</summary>
         public bool IsBound => Guid != null && FileId != 0;

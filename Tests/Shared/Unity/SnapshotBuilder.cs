@@ -70,7 +70,7 @@ namespace MaterialConverter.Tests.Unity
             foreach (var c in s.Colors) Line("color " + c.Name + " " + N(c.R) + " " + N(c.G) + " " + N(c.B) + " " + N(c.A) + " " + c.Space + " @ " + c.Location);
             foreach (var t in s.Textures)
                 Line("texture " + t.Name + " " + t.Guid + " " + t.FileId + " " + t.AssetPath + " " + t.ResolvedPath + " " + N(t.ScaleU) + " " + N(t.ScaleV) + " "
-                     + N(t.OffsetU) + " " + N(t.OffsetV) + " srgb " + t.Srgb + " wrap " + t.WrapU + "/" + t.WrapV + " normal " + t.IsNormalMap + " flip green " + t.FlipGreenChannel + " @ " + t.Location);
+                     + N(t.OffsetU) + " " + N(t.OffsetV) + " srgb " + t.Srgb + " wrap " + t.WrapU + "/" + t.WrapV + " normal " + t.IsNormalMap + " flip green " + t.FlipGreenChannel + " from grayscale " + t.ConvertToNormalMap + " bumpiness " + t.HeightmapScale + " @ " + t.Location);
             return b.ToString();
         }
 

@@ -1,9 +1,12 @@
 using System;
 using System.Linq;
+using MaterialConverter.Interpretation;
 using MaterialConverter.Interpretation.Unity;
 using MaterialConverter.Model.Diagnostics;
+using MaterialConverter.Model.Options;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
+using MaterialConverter.Octane.Building;
 using MaterialConverter.Readers.UnityMaterial;
 using NUnit.Framework;
 
@@ -37,7 +40,9 @@ namespace MaterialConverter.Tests.Unity
             return all[0];
         }
 
-        private static string File(SurfaceInput? input) => input?.Texture == null ? "" : System.IO.Path.GetFileName(input.Texture.Path);
+        private static string File(SurfaceInput? input) => input?.Texture == null ? "" : File(input.Texture);
+
+        private static string File(TextureReference texture) => System.IO.Path.GetFileName(texture.Path);
 
         // ---- Standard ----
 
@@ -264,6 +269,54 @@ namespace MaterialConverter.Tests.Unity
             Assert.That(s.SpecularRoughness!.Offset, Is.EqualTo(1f), "1 - a");
             Assert.That(One(s, UnityInterpretationCodes.SpecularWorkflowApproximated).Severity, Is.EqualTo(Severity.Approximated));
             Assert.That(s.Diagnostics.Any(d => d.Code == UnityInterpretationCodes.SpecularWorkflow), Is.False, "the exact conversion is another code");
+        }
+
+        [Test]
+        public void GivenAHeightMapInTheNormalSlot_WhenInterpreted_ThenItIsABumpWhoseHeightFollowsBumpinessAndScale()
+        {
+            var builder = new SnapshotBuilder(Standard).F("_BumpScale", 2).T("_BumpMap", "height.png").K("_NORMALMAP");
+            builder.Snapshot.Textures[0].IsNormalMap = true;
+            builder.Snapshot.Textures[0].ConvertToNormalMap = true;
+            builder.Snapshot.Textures[0].HeightmapScale = 0.125;
+
+            var s = builder.Interpret();
+
+            Assert.That(s.Normal, Is.Null, "the file holds heights, not normals");
+            Assert.That(File(s.Bump!.Texture), Is.EqualTo("height.png"));
+            Assert.That(s.Bump.Texture.ColorSpace, Is.EqualTo(ColorSpace.Linear));
+            Assert.That(s.Bump.Height, Is.EqualTo(HeightScales.Bump * 0.125 / 0.25 * 2).Within(1e-9), "Octane's default height x Bumpiness / 0.25 x _BumpScale");
+            var note = One(s, UnityInterpretationCodes.HeightInNormalSlot);
+            Assert.That(note.Severity, Is.EqualTo(Severity.Approximated));
+            StringAssert.Contains("Create from Grayscale, Bumpiness 0.125", note.Message);
+            var graph = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material;
+            Assert.That(graph.FindPin("normal"), Is.Null);
+            Assert.That(graph.FindPin("bump")!.Target, Is.Not.Null, "linked as Octane's bump");
+        }
+
+        [Test]
+        public void GivenANormalMapImportedAsNormals_WhenInterpreted_ThenItStaysANormalMap()
+        {
+            var builder = new SnapshotBuilder(Standard).T("_BumpMap", "n.png").K("_NORMALMAP");
+            builder.Snapshot.Textures[0].IsNormalMap = true;
+            builder.Snapshot.Textures[0].ConvertToNormalMap = false;
+
+            var s = builder.Interpret();
+
+            Assert.That(File(s.Normal!.Texture), Is.EqualTo("n.png"));
+            Assert.That(s.Bump, Is.Null);
+            Assert.That(s.Diagnostics.Where(d => d.Code == UnityInterpretationCodes.HeightInNormalSlot), Is.Empty);
+        }
+
+        [Test]
+        public void GivenAHeightMapInTheNormalSlotAndAParallaxMap_WhenInterpreted_ThenTheParallaxMapIsNotUsed()
+        {
+            var builder = new SnapshotBuilder(Standard).T("_BumpMap", "height.png").T("_ParallaxMap", "p.png").K("_NORMALMAP", "_PARALLAXMAP");
+            builder.Snapshot.Textures[0].ConvertToNormalMap = true;
+
+            var s = builder.Interpret();
+
+            Assert.That(File(s.Bump!.Texture), Is.EqualTo("height.png"), "the normal slot's heights shape the surface");
+            Assert.That(One(s, UnityInterpretationCodes.ParallaxUnused).Severity, Is.EqualTo(Severity.Lost));
         }
 
         // ---- URP Lit ----

@@ -44,6 +44,7 @@ namespace MaterialConverter.Tests.Unity
             s.Textures.Add(new UnityTextureProperty("_BumpMap", At("_BumpMap"))
             {
                 Guid = "fedcba9876543210fedcba9876543210", FileId = 2800000, ResolvedPath = null, IsNormalMap = true, FlipGreenChannel = true,
+                ConvertToNormalMap = true, HeightmapScale = 0.127,
             });
             s.Textures.Add(new UnityTextureProperty("_DetailAlbedoMap", At("_DetailAlbedoMap")) { ScaleU = 4, ScaleV = 4 });
             s.Keywords.AddRange(new[] { "_NORMALMAP", "_EMISSION" });

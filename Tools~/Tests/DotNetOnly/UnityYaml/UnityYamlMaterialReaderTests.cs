@@ -62,6 +62,7 @@ namespace MaterialConverter.Tests.UnityYaml
             var map = m.Texture("_SpecGlossMap")!;
             Assert.That(map.Guid, Is.EqualTo("56600c2350c25a143b20995549c92e8b"));
             Assert.That(map.AssetPath, Is.EqualTo("package/com.unity.formats.usd/Tests/Editor/Data/002-TextureValueScale/002-cat.jpg"));
+            Assert.That((map.ConvertToNormalMap, map.HeightmapScale), Is.EqualTo(((bool?)false, (double?)0.25)), "an ordinary texture: convertToNormalMap 0, the default Bumpiness");
             Assert.That(map.ResolvedPath, Is.Not.Null.And.EndsWith("002-cat.jpg"));
             Assert.That(m.Texture("_BumpMap")!.IsBound, Is.False);
             Assert.That(map.Location.Line, Is.GreaterThan(0));
@@ -82,6 +83,18 @@ namespace MaterialConverter.Tests.UnityYaml
             Assert.That(clamp.WrapU, Is.EqualTo(UnityTextureWrap.Clamp));
             Assert.That(clamp.WrapV, Is.EqualTo(UnityTextureWrap.Clamp));
             Assert.That(mirrored.WrapU, Is.EqualTo(UnityTextureWrap.Mirror));
+        }
+
+        [Test]
+        public void GivenATextureImportedWithCreateFromGrayscale_WhenRead_ThenItsImporterSaysSoWithItsBumpiness()
+        {
+            var relative = "Unity-Technologies+usd-unity-sdk/package/com.unity.formats.usd/Samples/ImportMaterials/Table.mat";
+            var m = new UnityYamlMaterialReader(UnityCorpus.ProjectOf(relative)).Read(UnityCorpus.PathOf(relative)).Materials.Single();
+
+            var detail = m.Texture("_DetailNormalMap")!;
+            Assert.That(detail.AssetPath, Does.EndWith("Textures/detailMap.png"));
+            Assert.That((detail.ConvertToNormalMap, detail.HeightmapScale), Is.EqualTo(((bool?)true, (double?)0.127)), "bumpmap: convertToNormalMap 1, heightScale 0.127");
+            Assert.That(m.Texture("_MainTex")!.ConvertToNormalMap, Is.Null, "an empty slot has no importer");
         }
 
         [Test]
