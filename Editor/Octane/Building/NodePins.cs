@@ -86,6 +86,26 @@ namespace MaterialConverter.Octane.Building
         }
 
         /// <summary>
+        /// Multiplies what <paramref name="pin"/> holds (a value, or the node it links) by a mapped factor's image through a
+        /// Multiply node; a factor without a map, or whose map is missing (reported by the texture nodes), changes nothing,
+        /// since its constant part is already in the pin.
+        /// </summary>
+        public void MultiplyByMap(string pin, SurfaceInput factor, string channel)
+        {
+            if (factor.Texture == null) return;
+            var held = m_Node.FindPin(pin);
+            if (held == null || held.Source == null) return;
+            var image = m_Textures.Scalar(factor.Texture, factor.Origin, channel);
+            if (image == null) return;
+            var multiply = new OctaneNode(OctaneNodeTypes.Multiply, m_Node.Name + " " + pin + " x " + channel);
+            if (held.Inline != null) multiply.SetPin("texture1", held.Inline);
+            else multiply.Connect("texture1", held.Target!);
+            multiply.Connect("texture2", image);
+            m_Graph.Add(multiply);
+            m_Node.Connect(pin, multiply);
+        }
+
+        /// <summary>
         /// offset + scale x map, exactly: 1 - map is the image's own invert; otherwise a Range node (2021.1) maps the map's 0..1
         /// onto offset..offset + scale; before 2021.1 Multiply and Add (over an Invert texture when the scale is negative:
         /// a + b t = (a + b) + |b| (1 - t)) compute the same. A missing map leaves offset + scale, the value at a white texel,

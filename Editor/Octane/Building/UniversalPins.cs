@@ -29,6 +29,8 @@ namespace MaterialConverter.Octane.Building
             var transmission = transmissionInput?.ScalarOr(0) ?? 0;
             // A mapped weight varies per texel, so its factor alone would darken the opaque texels too: the albedo stays as given.
             pins.Color("albedo", Albedo(s, transmissionInput?.Texture != null ? 0 : transmission, transmissionInput), "base colour");
+            // Universal has no base weight pin: a mapped weight scales the albedo per texel (its constant part is in Albedo).
+            if (s.BaseWeight != null) pins.MultiplyByMap("albedo", s.BaseWeight, "base weight");
             pins.Scalar("metallic", s.Metalness, "metalness");
             pins.Scalar("specular", s.SpecularWeight, "specular weight");
             if (s.SpecularColor != null && !IsWhite(s.SpecularColor))
@@ -115,7 +117,7 @@ namespace MaterialConverter.Octane.Building
             var metal = s.Metalness != null && s.Metalness.Texture == null ? ValueMath.Clamp01(s.Metalness.ScalarOr(0)) : 0;
             var factor = weight * (1 - ValueMath.Clamp01(transmission) * (1 - metal));
             if (color == null)
-                return factor == 1 ? null : SurfaceInput.Color(0.8f * factor, 0.8f * factor, 0.8f * factor, s.BaseWeight?.Origin ?? transmissionInput!.Origin);
+                return factor == 1 && s.BaseWeight?.Texture == null ? null : SurfaceInput.Color(0.8f * factor, 0.8f * factor, 0.8f * factor, s.BaseWeight?.Origin ?? transmissionInput!.Origin);
             return factor == 1 ? color : Scaled(color, factor);
         }
 

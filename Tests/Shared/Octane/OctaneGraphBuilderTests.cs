@@ -151,6 +151,33 @@ namespace MaterialConverter.Tests.Octane
             Assert.That(material.FindPin("opacity"), Is.Null, "glass is not a cut-out");
         }
 
+        [Test]
+        public void GivenAMappedBaseWeight_WhenBuiltAsUniversal_ThenTheAlbedoIsMultipliedByItsMap()
+        {
+            var s = new SurfaceDescription("weighted")
+            {
+                BaseColor = SurfaceInput.Color(0.5f, 0.25f, 1f, s_Origin),
+                BaseWeight = SurfaceInput.Product(new[] { 0.5f }, new TextureReference("/t/weight.png", ColorSpace.Linear), s_Origin),
+            };
+            var build = OctaneGraphBuilder.Build(s, OctaneTarget.Universal);
+
+            var multiply = build.Material.FindPin("albedo")!.Target!;
+            Assert.That(multiply.Type, Is.EqualTo(OctaneNodeTypes.Multiply));
+            Assert.That(Value(multiply.FindPin("texture1")!.Inline!), Is.EqualTo(new[] { 0.25f, 0.125f, 0.5f }).Within(1e-6), "colour x the weight's constant part");
+            Assert.That(multiply.FindPin("texture2")!.Target!.Attributes.Single(a => a.Name == "filename").Text, Does.EndWith("weight.png"));
+        }
+
+        [Test]
+        public void GivenOnlyAMappedBaseWeight_WhenBuiltAsUniversal_ThenTheDefaultBaseColourIsMultipliedByIt()
+        {
+            var s = new SurfaceDescription("weighted") { BaseWeight = SurfaceInput.FromTexture(new TextureReference("/t/weight.png", ColorSpace.Linear), s_Origin) };
+
+            var multiply = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material.FindPin("albedo")!.Target!;
+
+            Assert.That(multiply.Type, Is.EqualTo(OctaneNodeTypes.Multiply));
+            Assert.That(Value(multiply.FindPin("texture1")!.Inline!), Is.EqualTo(new[] { 0.8f, 0.8f, 0.8f }).Within(1e-6), "the base colour's default 0.8");
+        }
+
         [TestCase(1f, 0.8f)]
         [TestCase(0.5f, 0.5f)]
         [TestCase(0f, 0.2f)]
