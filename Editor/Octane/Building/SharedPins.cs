@@ -91,6 +91,8 @@ namespace MaterialConverter.Octane.Building
             var node = new OctaneNode(OctaneNodeTypes.TextureEmission, pins.Target.Name + " emission");
             var emissionPins = pins.For(node);
             emissionPins.Color("efficiency or texture", s.EmissionColor, "emission colour");
+            // A map that is missing (OCB001) with no factor beside it leaves nothing to emit; an empty pin would emit Octane's default.
+            if (node.FindPin("efficiency or texture")?.Source == null) return;
             emissionPins.Constant("power", s.EmissionStrength != null ? s.EmissionStrength.ScalarOr(1) : 1f, s.EmissionStrength?.Origin ?? s.EmissionColor!.Origin);
             emissionPins.Bool("surfaceBrightness", true);
             if (s.DoubleSided) emissionPins.Bool("doubleSided", true);

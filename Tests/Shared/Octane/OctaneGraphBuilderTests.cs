@@ -152,6 +152,17 @@ namespace MaterialConverter.Tests.Octane
         }
 
         [Test]
+        public void GivenAnEmissionMapThatIsMissingWithNoFactor_WhenBuilt_ThenNothingEmitsAndTheMapIsReported()
+        {
+            var s = new SurfaceDescription("glow") { EmissionColor = SurfaceInput.FromTexture(new TextureReference("/t/glow.png", ColorSpace.Srgb) { IsMissing = true }, s_Origin) };
+
+            var build = OctaneGraphBuilder.Build(s, OctaneTarget.Universal);
+
+            Assert.That(build.Material.FindPin("emission"), Is.Null, "no Texture emission node left to emit Octane's default");
+            Assert.That(build.Diagnostics.Select(d => d.Code), Has.Member(OctaneBuildCodes.MissingTexture));
+        }
+
+        [Test]
         public void GivenAMappedBaseWeight_WhenBuiltAsUniversal_ThenTheAlbedoIsMultipliedByItsMap()
         {
             var s = new SurfaceDescription("weighted")
