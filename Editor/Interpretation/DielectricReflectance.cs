@@ -10,7 +10,7 @@ namespace MaterialConverter.Interpretation
     /// universal_material.py): weight 1 is the IOR's own F0, 4 % at 1.5. An F0 above the IOR's cannot come from a weight in
     /// Octane's 0..1, so the IOR rises to the one whose F0 it is instead, up to Octane's highest (8, F0 0.6).
     /// </summary>
-    public static class DielectricReflectance
+    internal static class DielectricReflectance
     {
         /// <summary>The IOR pins' hard maximum (index4, coatingIndex, Standard surface ior).</summary>
         public const float MaxOctaneIor = 8f;

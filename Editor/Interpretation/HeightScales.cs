@@ -6,7 +6,7 @@ namespace MaterialConverter.Interpretation
     /// Universal material's <c>bumpHeight</c> and the Texture displacement node's <c>amount</c> (a test checks both against the
     /// node catalogue). A source's own factor (MTL <c>-bm</c>, FBX <c>BumpFactor</c>, <c>bump_map_amt</c>...) multiplies them.
     /// </summary>
-    public static class HeightScales
+    internal static class HeightScales
     {
         /// <summary>The bump height of a bump map value of 1.</summary>
         public const float Bump = 0.001f;

@@ -20,7 +20,7 @@ namespace MaterialConverter.Interpretation
     /// flip-green setting, Unity's importer) is never overridden.</item>
     /// </list>
     /// </summary>
-    public static class NormalMapNames
+    internal static class NormalMapNames
     {
         private static readonly HashSet<string> s_Words = new HashSet<string>(StringComparer.OrdinalIgnoreCase)
         {

@@ -4,7 +4,7 @@ using MaterialConverter.Model.Options;
 namespace MaterialConverter.Interpretation
 {
     /// <summary>Which formula turns this material's exponent into roughness, and why: the outcome of the empirical-vs-PBR rule.</summary>
-    public sealed class RoughnessDecision
+    internal sealed class RoughnessDecision
     {
         private RoughnessDecision(bool isPbr, string curveName, Func<double, double> toRoughness, string reason)
         {

@@ -10,7 +10,7 @@ namespace MaterialConverter.Interpretation
     /// three.pbrUtilities.js ConvertToMetallicRoughness): metalness solves a quadratic in the perceived brightness of diffuse
     /// and specular, and the base colour blends the diffuse and specular estimates by metalness squared.
     /// </summary>
-    public static class SpecularWorkflow
+    internal static class SpecularWorkflow
     {
         /// <summary>F0 of a dielectric at IOR 1.5, the threshold below which a specular colour means "not metal".</summary>
         public const float DielectricSpecular = 0.04f;

@@ -10,7 +10,7 @@ namespace MaterialConverter.Pipeline
     /// The package's own FBX reader (<see cref="FbxReader"/>) behind <see cref="IFbxMaterialReader"/>: streamed from disk on
     /// the physical file system, read whole through any other <see cref="IFileSystem"/> (tests, in-memory projects).
     /// </summary>
-    public sealed class BuiltInFbxMaterialReader : IFbxMaterialReader
+    internal sealed class BuiltInFbxMaterialReader : IFbxMaterialReader
     {
         private static readonly string[] s_NothingUnread = new string[0];
         private readonly IFileSystem m_FileSystem;

@@ -12,7 +12,7 @@ namespace MaterialConverter.Pipeline
     /// reader is given (so every format searches alike, with one cache), the readers a host plugs in, and the folders
     /// embedded images are extracted to.
     /// </summary>
-    public sealed class ConversionContext
+    internal sealed class ConversionContext
     {
         private readonly TextureResolver m_Resolver;
         /// <summary>The extraction folder each source file got: two files named alike in different folders must not share one.</summary>

@@ -12,7 +12,7 @@ namespace MaterialConverter.Pipeline
     /// from disk) with the run's limits and texture lookup, embedded media extracted into a folder named like the FBX SDK's
     /// own ("model.fbm"), every material interpreted by its flavour.
     /// </summary>
-    public sealed class FbxFileConversion : ISourceFileConversion
+    internal sealed class FbxFileConversion : ISourceFileConversion
     {
         private static readonly string[] s_Extensions = { ".fbx" };
         private readonly ConversionContext m_Context;

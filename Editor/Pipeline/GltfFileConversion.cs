@@ -11,7 +11,7 @@ namespace MaterialConverter.Pipeline
     /// One .gltf or .glb: read its materials (external images found through the run's texture lookup, embedded ones
     /// extracted into a folder named after the file when the run extracts images), interpret each, build and validate its graph.
     /// </summary>
-    public sealed class GltfFileConversion : ISourceFileConversion
+    internal sealed class GltfFileConversion : ISourceFileConversion
     {
         private static readonly string[] s_Extensions = { ".gltf", ".glb" };
         private readonly ConversionContext m_Context;

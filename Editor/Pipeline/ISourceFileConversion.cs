@@ -6,7 +6,7 @@ namespace MaterialConverter.Pipeline
     /// One source format taken through the pipeline: its reader with the run's options, then every material interpreted,
     /// built and validated. The runner plans and dispatches by extension; everything a format needs lives in its class.
     /// </summary>
-    public interface ISourceFileConversion
+    internal interface ISourceFileConversion
     {
         /// <summary>The file extensions this format reads, lower case with the dot (".fbx").</summary>
         IReadOnlyList<string> Extensions { get; }

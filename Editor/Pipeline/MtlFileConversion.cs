@@ -10,7 +10,7 @@ namespace MaterialConverter.Pipeline
     /// A stand-alone MTL file (one no planned OBJ references), and the libraries an OBJ brings (<see cref="ObjFileConversion"/>):
     /// read with the run's limits and texture lookup, every material interpreted as MTL classic or PBR extension.
     /// </summary>
-    public sealed class MtlFileConversion : ISourceFileConversion
+    internal sealed class MtlFileConversion : ISourceFileConversion
     {
         private static readonly string[] s_Extensions = { ".mtl" };
         private readonly ConversionContext m_Context;

@@ -9,7 +9,7 @@ namespace MaterialConverter.Pipeline
     /// An OBJ file: scanned for its <c>mtllib</c> libraries and <c>usemtl</c> statements (geometry skipped), each library read
     /// and converted for this model (<see cref="MtlFileConversion"/>), materials marked used or not.
     /// </summary>
-    public sealed class ObjFileConversion : ISourceFileConversion
+    internal sealed class ObjFileConversion : ISourceFileConversion
     {
         private static readonly string[] s_Extensions = { ".obj" };
         private readonly ConversionContext m_Context;

@@ -11,7 +11,7 @@ namespace MaterialConverter.Pipeline
     /// One Unity .mat: the host's reader (matconv's YAML reader; the editor's Material API) gives snapshots, each becomes a
     /// SourceMaterial and is interpreted by its shader, built and validated. Without a reader the file is reported, not guessed at.
     /// </summary>
-    public sealed class UnityMaterialFileConversion : ISourceFileConversion
+    internal sealed class UnityMaterialFileConversion : ISourceFileConversion
     {
         private static readonly string[] s_Extensions = { ".mat" };
         private readonly ConversionContext m_Context;

@@ -4,7 +4,7 @@ using MaterialConverter.Model;
 namespace MaterialConverter.Preview
 {
     /// <summary>A CIE 1976 L*a*b* colour (D65 white), the space CIEDE2000 measures differences in.</summary>
-    public struct CieLab
+    internal struct CieLab
     {
         public CieLab(double l, double a, double b)
         {

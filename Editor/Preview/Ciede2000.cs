@@ -6,7 +6,7 @@ namespace MaterialConverter.Preview
     /// The CIEDE2000 colour difference (CIE 142-2001), implemented as in Sharma, Wu and Dalal 2005, "The CIEDE2000
     /// Color-Difference Formula: Implementation Notes", with kL = kC = kH = 1. About 1 is a just-noticeable difference.
     /// </summary>
-    public static class Ciede2000
+    internal static class Ciede2000
     {
         public static double Difference(CieLab lab1, CieLab lab2)
         {

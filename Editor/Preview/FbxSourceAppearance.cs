@@ -13,7 +13,7 @@ namespace MaterialConverter.Preview
     /// DiffuseFactor, Specular x SpecularFactor, ShininessExponent, Opacity); Blender-written Phong as Blender's importer
     /// reads it back into a Principled BSDF; the PBR shaders through <see cref="FbxPbrSourceAppearance"/>.
     /// </summary>
-    public sealed class FbxSourceAppearance : ISourceAppearanceReader
+    internal sealed class FbxSourceAppearance : ISourceAppearanceReader
     {
         /// <summary>
         /// Autodesk Standard Surface as Arnold renders it, and the materials built on it (3ds Max Physical and PBR Material,

@@ -18,7 +18,7 @@ namespace MaterialConverter.Preview
     /// KHR_materials_diffuse_transmission and KHR_materials_dispersion (the swatch shader has neither lobe); anisotropy and
     /// iridescence are described so the swatch notes that it draws them isotropic and without the film.
     /// </summary>
-    public sealed class GltfSourceAppearance : ISourceAppearanceReader
+    internal sealed class GltfSourceAppearance : ISourceAppearanceReader
     {
         /// <summary>
         /// KHR_materials_pbrSpecularGlossiness (archived README): diffuse, specular F0 colour, roughness = 1 - glossiness. It keeps

@@ -12,7 +12,7 @@ namespace MaterialConverter.Preview
     /// Materials with PBR-extension statements are drawn as Blender's Principled BSDF reads them: maps replace constants,
     /// roughness Pr (else Blender's OBJ curve from Ns), metallic Pm, sheen Ps, coat Pc / Pcr, specular 2 x mean(Ks).
     /// </summary>
-    public sealed class MtlSourceAppearance : ISourceAppearanceReader
+    internal sealed class MtlSourceAppearance : ISourceAppearanceReader
     {
         /// <summary>Blender's importers use 0.8 when Kd is missing; so does every swatch of an MTL without one.</summary>
         private const float k_DefaultDiffuse = 0.8f;

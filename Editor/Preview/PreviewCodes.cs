@@ -1,7 +1,7 @@
 namespace MaterialConverter.Preview
 {
     /// <summary>Diagnostic codes of the visual preview (Documentation~/preview-and-report.md).</summary>
-    public static class PreviewCodes
+    internal static class PreviewCodes
     {
         /// <summary>A texture exists but the preview cannot decode it (EXR, TIFF, DDS, a damaged file); a marked placeholder tint was drawn.</summary>
         public const string TextureNotDecoded = "PRV001";

@@ -12,7 +12,7 @@ namespace MaterialConverter.Preview
     /// Complex Lit, HDRP Lit, and the unlit shaders, drawn as emission only. Any other shader (custom, Shader Graph, Simple Lit)
     /// has no model here: null, so the preview says it drew the converted side only (PRV002) instead of guessing.
     /// </summary>
-    public sealed class UnitySourceAppearance : ISourceAppearanceReader
+    internal sealed class UnitySourceAppearance : ISourceAppearanceReader
     {
         /// <summary>
         /// Built-in Standard (UnityStandardBRDF.cginc BRDF1_Unity_PBS): GGX on perceptual roughness 1 - smoothness, single

@@ -12,7 +12,7 @@ namespace MaterialConverter.Report
     /// every link. Columns are the longest path to the output, rows follow the order of the pins they feed, so the
     /// diagram reads like Octane's node editor. Deterministic: the same graph gives the same text.
     /// </summary>
-    public static class GraphDiagram
+    internal static class GraphDiagram
     {
         private const int k_NodeWidth = 230;
         private const int k_ColumnGap = 70;

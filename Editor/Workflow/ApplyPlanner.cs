@@ -20,7 +20,7 @@ namespace MaterialConverter.Workflow
     /// <item>A slot is only reassigned to a material that will exist after Apply, and a prefab only within the chosen scope.</item>
     /// </list>
     /// </summary>
-    public static class ApplyPlanner
+    internal static class ApplyPlanner
     {
         public static ApplyPlan Build(ConverterSession session, ConversionManifest manifest, PlanContext context)
         {

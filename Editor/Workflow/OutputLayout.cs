@@ -9,7 +9,7 @@ namespace MaterialConverter.Workflow
     /// ticking a checkbox never renames another material's outputs. One stem per material serves the graph and its Unity
     /// materials ("Skin.ocs", "Skin.mat", "Skin (URP Lit).mat").
     /// </summary>
-    public static class OutputLayout
+    internal static class OutputLayout
     {
         public const string OcsExtension = ".ocs";
         public const string MaterialExtension = ".mat";

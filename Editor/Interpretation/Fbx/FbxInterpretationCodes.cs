@@ -5,7 +5,7 @@ namespace MaterialConverter.Interpretation.Fbx
     /// Diagnostic codes of the FBX interpreters (Documentation~/diagnostics-fbx.md). Reader codes are FBX0xx
     /// (<c>FbxCodes</c>); these are FBX1xx. A code never changes meaning.
     /// </summary>
-    public static class FbxInterpretationCodes
+    internal static class FbxInterpretationCodes
     {
         /// <summary>Info: which flavour rule matched the material, and why.</summary>
         public const string FlavourDetected = "FBX101";

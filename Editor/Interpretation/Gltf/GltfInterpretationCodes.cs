@@ -2,7 +2,7 @@
 namespace MaterialConverter.Interpretation.Gltf
 {
     /// <summary>Diagnostic codes of the glTF interpreter (Documentation~/diagnostics-gltf.md). Reader codes are GLTF0xx; these are GLTF1xx.</summary>
-    public static class GltfInterpretationCodes
+    internal static class GltfInterpretationCodes
     {
         /// <summary>Info: the occlusion map has no place in either Octane target; Octane traces occlusion itself.</summary>
         public const string OcclusionLost = "GLTF101";

@@ -2,7 +2,7 @@
 namespace MaterialConverter.Interpretation.Unity
 {
     /// <summary>Diagnostic codes of the Unity material interpreters (Documentation~/diagnostics-unity.md). Reader codes are UMAT0xx; these are UMAT1xx.</summary>
-    public static class UnityInterpretationCodes
+    internal static class UnityInterpretationCodes
     {
         /// <summary>Info: an occlusion map (or mask-map green) has no place in either Octane target; Octane traces occlusion itself.</summary>
         public const string OcclusionLost = "UMAT101";

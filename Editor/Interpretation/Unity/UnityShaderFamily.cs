@@ -2,7 +2,7 @@
 namespace MaterialConverter.Interpretation.Unity
 {
     /// <summary>The shaders the converter knows by their properties' meaning.</summary>
-    public enum UnityShaderFamily
+    internal enum UnityShaderFamily
     {
         /// <summary>Built-in "Standard" (metallic setup).</summary>
         Standard,

@@ -7,7 +7,7 @@ namespace MaterialConverter.Interpretation.Unity
     /// The family of a material's shader, by the shader's name (<see cref="UnityShaderNames"/> names shaders a .mat file only
     /// references by GUID): the families whose properties the interpreters know.
     /// </summary>
-    public static class UnityShaders
+    internal static class UnityShaders
     {
         /// <summary>The family of the material's shader, its display name, and how it was recognised.</summary>
         public static UnityShaderFamily Identify(UnityMaterialSnapshot snapshot, out string name, out string how)

@@ -4,7 +4,7 @@ using Newtonsoft.Json;
 namespace MaterialConverter.Model.Options
 {
     /// <summary>Reads and writes an <see cref="OctaneVersion"/> as its name ("2024.1"); any other value is an error naming the allowed ones.</summary>
-    public sealed class OctaneVersionJsonConverter : JsonConverter<OctaneVersion>
+    internal sealed class OctaneVersionJsonConverter : JsonConverter<OctaneVersion>
     {
         public override void WriteJson(JsonWriter writer, OctaneVersion? value, JsonSerializer serializer)
         {

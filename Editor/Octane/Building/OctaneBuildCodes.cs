@@ -2,7 +2,7 @@
 namespace MaterialConverter.Octane.Building
 {
     /// <summary>Diagnostic codes of the Octane graph builder (Documentation~/diagnostics.md).</summary>
-    public static class OctaneBuildCodes
+    internal static class OctaneBuildCodes
     {
         /// <summary>A texture the source names was not found on disk; the channel keeps its constant part.</summary>
         public const string MissingTexture = "OCB001";

@@ -5,7 +5,7 @@ using MaterialConverter.Octane.Graph;
 namespace MaterialConverter.Octane.Building
 {
     /// <summary>The inline value nodes Octane writes inside pins for plain values (octane-reference.md §1.4).</summary>
-    public static class OctaneValueNodes
+    internal static class OctaneValueNodes
     {
         /// <summary>Grayscale color (31): a float value in a texture pin.</summary>
         public static OctaneNode Grayscale(float value) => WithValue(OctaneNodeTypes.GrayscaleColor, OctaneAttribute.Float("value", value));

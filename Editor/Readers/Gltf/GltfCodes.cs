@@ -5,7 +5,7 @@ namespace MaterialConverter.Readers.Gltf
     /// Diagnostic codes of the glTF reader (Documentation~/diagnostics-gltf.md). Reader codes are GLTF0xx; the interpreter's
     /// are GLTF1xx (<see cref="MaterialConverter.Interpretation.Gltf.GltfInterpretationCodes"/>). A code never changes meaning.
     /// </summary>
-    public static class GltfCodes
+    internal static class GltfCodes
     {
         /// <summary>The file could not be opened or read.</summary>
         public const string FileUnreadable = "GLTF001";

@@ -5,7 +5,7 @@ namespace MaterialConverter.Readers.Mtl
     /// Stable diagnostic codes of the MTL reader. The table in Documentation~/diagnostics-mtl.md gives each one's severity,
     /// meaning and what the reader did; never renumber, only add. Every code is reported with file:line:column.
     /// </summary>
-    public static class MtlCodes
+    internal static class MtlCodes
     {
         /// <summary>Error: the file is larger than <see cref="MtlReaderOptions.MaxFileSize"/>; nothing was read.</summary>
         public const string FileTooLarge = "MTL001";

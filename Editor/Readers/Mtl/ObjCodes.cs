@@ -5,7 +5,7 @@ namespace MaterialConverter.Readers.Mtl
     /// Stable diagnostic codes of the OBJ material scan (<see cref="ObjMaterialScanner"/>); documented in
     /// Documentation~/diagnostics-mtl.md. Never renumber, only add.
     /// </summary>
-    public static class ObjCodes
+    internal static class ObjCodes
     {
         /// <summary>Error: the OBJ is larger than <see cref="ObjScanOptions.MaxFileSize"/>; nothing was scanned.</summary>
         public const string FileTooLarge = "OBJ001";

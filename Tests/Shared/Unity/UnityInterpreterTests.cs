@@ -626,18 +626,19 @@ namespace MaterialConverter.Tests.Unity
             StringAssert.Contains("Texture2D_abc", One(s, UnityInterpretationCodes.GuessUnused).Message);
         }
 
-        [TestCase(UnityShaderNames.BuiltinGuid, 46, UnityShaderFamily.Standard)]
-        [TestCase(UnityShaderNames.BuiltinGuid, 45, UnityShaderFamily.StandardSpecular)]
-        [TestCase("933532a4fcc9baf4fa0491de14d08ed7", 4800000, UnityShaderFamily.UrpLit)]
-        [TestCase("6e4ae4064600d784cac1e41a9e6f2e59", 4800000, UnityShaderFamily.HdrpLit)]
-        [TestCase("650dd9526735d5b46b79224bc6e94025", 4800000, UnityShaderFamily.Unlit)]
-        [TestCase("c4edd00ff2db5b24391a4fcb1762e459", 4800000, UnityShaderFamily.Unlit)]
-        [TestCase("bbe1e5f715b2d5d47bcef602f91dee54", -6465566751694194690, UnityShaderFamily.Unknown)]
-        public void ShaderReferencedByGuid_IsRecognised(string guid, long fileId, UnityShaderFamily expected)
+        [TestCase(UnityShaderNames.BuiltinGuid, 46, "Standard")]
+        [TestCase(UnityShaderNames.BuiltinGuid, 45, "StandardSpecular")]
+        [TestCase("933532a4fcc9baf4fa0491de14d08ed7", 4800000, "UrpLit")]
+        [TestCase("6e4ae4064600d784cac1e41a9e6f2e59", 4800000, "HdrpLit")]
+        [TestCase("650dd9526735d5b46b79224bc6e94025", 4800000, "Unlit")]
+        [TestCase("c4edd00ff2db5b24391a4fcb1762e459", 4800000, "Unlit")]
+        [TestCase("bbe1e5f715b2d5d47bcef602f91dee54", -6465566751694194690, "Unknown")]
+        public void ShaderReferencedByGuid_IsRecognised(string guid, long fileId, string expected)
         {
             var snapshot = new UnityMaterialSnapshot("m", new SourceLocation("m.mat")) { ShaderGuid = guid, ShaderFileId = fileId };
 
-            Assert.That(UnityShaders.Identify(snapshot, out _, out var how), Is.EqualTo(expected));
+            // The family is internal to the interpreters; NUnit's public test method names it as text.
+            Assert.That(UnityShaders.Identify(snapshot, out _, out var how).ToString(), Is.EqualTo(expected));
             StringAssert.Contains("GUID", how);
         }
     }
