@@ -41,7 +41,7 @@ namespace MaterialConverter.Cli
             var optionsFile = new Option<string?>("--options") { Description = "Conversion options JSON (interpretation, roughness curve, target, per-material overrides)." };
             var force = new Option<bool>("--force") { Description = "Overwrite output files matconv did not write, or that were edited since." };
             var quiet = new Option<bool>("--quiet", "-q") { Description = "Print only the summary and errors." };
-            var htmlReport = new Option<string?>("--report") { Description = "Also write a self-contained HTML report (swatches, graph diagrams) at this path inside --out, e.g. report.html." };
+            var htmlReport = new Option<string?>("--report") { Description = "Also write an HTML report (swatches, graph diagrams) at this path inside --out, e.g. report.html; its swatch files and, past " + HtmlReport.MaterialsPerPage + " materials, its section pages go in a folder beside it (report_files)." };
             var noPreview = new Option<bool>("--no-preview") { Description = "Skip the preview swatches and appearance difference." };
             var project = new Option<string?>("--project") { Description = "Unity project (or package) folder whose .meta files resolve the texture GUIDs of .mat inputs; inferred from the Assets folder when absent." };
             var jobs = new Option<int?>("--jobs", "-j") { Description = "How many files and materials to convert and preview at once (default: every core). The output is the same for any number." };
@@ -122,6 +122,7 @@ namespace MaterialConverter.Cli
                 root = Path.GetFullPath(outDir);
                 Directory.CreateDirectory(root);
                 manifest = OutputManifest.Load(root);
+                if (manifest.ReadProblem != null) error.WriteLine("matconv: " + manifest.ReadProblem);
                 // Embedded glTF images are extracted beside the graphs that use them (never over a file that differs).
                 runner.ImageFolder = Path.Combine(root, "textures");
             }
@@ -154,7 +155,12 @@ namespace MaterialConverter.Cli
                 var names = new OutputNames();
                 foreach (var material in file.Materials)
                 {
-                    var relative = folder + "/" + names.Claim(material.Source.Name, ".ocs");
+                    var fileName = names.Claim(material.Source.Name, ".ocs");
+                    var relative = folder + "/" + fileName;
+                    if (fileName != material.Source.Name + ".ocs")
+                        material.Diagnostics.Add(Severity.Info, ConversionCodes.OutputRenamed, material.Source.Location,
+                            "the material name '" + material.Source.Name + "' " + (OutputNames.Safe(material.Source.Name) == material.Source.Name ? "is taken by another material of this file" : "cannot be a file name as it is"),
+                            "wrote " + relative);
                     if (material.Diagnostics.HasErrors && material.Diagnostics.Any(d => d.Code.StartsWith("OCS", StringComparison.Ordinal)))
                     {
                         outputErrors++;
@@ -162,7 +168,7 @@ namespace MaterialConverter.Cli
                     }
                     var written = OcsWriter.Write(material.Build.Document, new OcsWriterOptions { SkipValidation = true });
                     if (written.Bytes == null) { outputErrors++; continue; }
-                    var problem = manifest.Write(relative, written.Bytes, force);
+                    var problem = manifest.Write(relative, written.Bytes, force, file.Path, material.Source.Name);
                     if (problem != null)
                     {
                         material.Diagnostics.Add(problem);

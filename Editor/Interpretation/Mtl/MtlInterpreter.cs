@@ -44,6 +44,9 @@ namespace MaterialConverter.Interpretation.Mtl
             if (!glass) Opacity(m, s, illum);
             Emission(m, s);
             Pbr(m, s);
+            // The PBR extension keeps Ni as the dielectric IOR whether or not the material has Phong highlights (Blender and
+            // tinyobjloader read it for every material).
+            if (source.Flavour == MaterialConverter.Readers.Mtl.MtlReader.PbrFlavour && s.SpecularIor == null && s.TransmissionWeight == null && !IorReported(s)) Ior(m, s, false);
             BumpAndNormal(m, s, exporter);
             Displacement(m, s);
             Lost(m, s, illum, exporter);
@@ -135,7 +138,7 @@ namespace MaterialConverter.Interpretation.Mtl
             if (!highlights)
             {
                 if (ks != null && !IsZero(Color(ks)))
-                    s.Diagnostics.Add(Severity.Lost, MtlInterpretationCodes.IllumApproximated, ks.Location,
+                    s.Diagnostics.Add(Severity.Info, MtlInterpretationCodes.HighlightsOff, ks.Location,
                         "illum " + illum + " turns highlights off, so Ks is not used.", "specular weight 0");
                 s.SpecularWeight = SurfaceInput.Scalar(0, new ValueOrigin("illum " + (illum?.ToString() ?? "missing"), m.Location));
                 if (illum == 0)
@@ -187,11 +190,11 @@ namespace MaterialConverter.Interpretation.Mtl
             s.Interpretation = decision.Interpretation;
             s.RoughnessCurve = decision.CurveName;
             var location = ns?.Location ?? m.Location;
-            if (fallback != null) s.Diagnostics.Add(Severity.Approximated, MtlInterpretationCodes.InterpretationChosen, location, fallback, null);
+            if (fallback != null) s.Diagnostics.Add(Severity.Approximated, MtlInterpretationCodes.InterpretationAssumed, location, fallback, null);
             else s.Diagnostics.Add(Severity.Info, MtlInterpretationCodes.InterpretationChosen, location,
                 "Ns read as " + decision.Interpretation.ToLowerInvariant() + " data: " + decision.Reason + ".", "roughness by " + decision.CurveName);
             if (options.RoughnessCurve == RoughnessCurveKind.Custom && RoughnessCurves.CheckCustom(options.CustomCurve) is string problem)
-                s.Diagnostics.Add(Severity.Error, MtlInterpretationCodes.InterpretationChosen, location,
+                s.Diagnostics.Add(Severity.Error, MtlInterpretationCodes.CustomCurveUnusable, location,
                     "The custom roughness curve cannot be used: " + problem + ".", "used the Physical curve");
 
             var exponent = ns != null && ns.Value.IsNumeric ? ns.Value.Scalar() : double.NaN;
@@ -264,7 +267,7 @@ namespace MaterialConverter.Interpretation.Mtl
             if (!(reflective || illum == 2) || max < 0.5f || saturation < 0.2f || Math.Max(diffuse[0], Math.Max(diffuse[1], diffuse[2])) > 0.1f) return;
             s.Metalness = SurfaceInput.Scalar(1, new ValueOrigin("coloured Ks over black Kd", ks.Location));
             s.BaseColor = SurfaceInput.Color(spec[0], spec[1], spec[2], Origin(ks), "metal colour from Ks");
-            s.Diagnostics.Add(Severity.Approximated, MtlInterpretationCodes.MetallicInferred, ks.Location,
+            s.Diagnostics.Add(Severity.Approximated, MtlInterpretationCodes.MetallicGuessed, ks.Location,
                 "Ks " + Describe(spec) + " is bright and coloured over a near-black Kd: a Phong-era metal.",
                 "metalness 1 with base colour from Ks (turn metallic inference off to keep it dielectric)");
         }
@@ -273,12 +276,12 @@ namespace MaterialConverter.Interpretation.Mtl
         {
             var tf = m.Find("Tf");
             if (tf != null && !ValueMath.IsOne(Color(tf)))
-                s.Diagnostics.Add(Severity.Lost, MtlInterpretationCodes.FilterWithoutGlass, tf.Location,
+                s.Diagnostics.Add(Severity.Info, MtlInterpretationCodes.FilterWithoutGlass, tf.Location,
                     "Tf " + Describe(Color(tf)) + " filters transmitted light, but illum " + (illum?.ToString() ?? "(missing)") + " is not a glass model.",
                     "not used; set illum 4, 6, 7 or 9 for glass");
             var mapTf = m.FindTexture("map_Tf");
             if (mapTf != null)
-                s.Diagnostics.Add(Severity.Lost, MtlInterpretationCodes.FilterWithoutGlass, mapTf.Location,
+                s.Diagnostics.Add(Severity.Info, MtlInterpretationCodes.FilterWithoutGlass, mapTf.Location,
                     "map_Tf '" + mapTf.PathAsWritten + "' filters transmitted light, but illum " + (illum?.ToString() ?? "(missing)") + " is not a glass model.", "not used");
 
             var value = Dissolve(m, s.Diagnostics, out var origin);
@@ -351,6 +354,13 @@ namespace MaterialConverter.Interpretation.Mtl
             return ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" ? TextureChannel.Luminance : TextureChannel.Alpha;
         }
 
+        private static bool IorReported(SurfaceDescription s)
+        {
+            foreach (var d in s.Diagnostics)
+                if (d.Code == MtlInterpretationCodes.IorIgnored) return true;
+            return false;
+        }
+
         private static SurfaceInput? Ior(MtlStatements m, SurfaceDescription s, bool glass)
         {
             var ni = m.Find("Ni");
@@ -388,11 +398,23 @@ namespace MaterialConverter.Interpretation.Mtl
         /// <summary>The PBR extension (exocortex, as tinyobjloader and Blender read it); maps replace their constants, as in Blender.</summary>
         private static void Pbr(MtlStatements m, SurfaceDescription s)
         {
+            // Ps is a weight (Ps 0.5) or a colour (Ps r g b, as Blender writes sheen tint): a colour is the sheen colour at weight 1.
             var ps = m.Find("Ps");
             var mapPs = m.FindTexture("map_Ps");
-            if (mapPs != null) s.SheenWeight = Replacing(mapPs, ColorSpace.Linear, ScalarOf(ps), s);
-            else if (ps != null && ps.Value.Scalar() > 0) s.SheenWeight = SurfaceInput.Scalar((float)ValueMath.Clamp01(ps.Value.Scalar()), Origin(ps));
-            if (s.SheenWeight != null) s.SheenColor = SurfaceInput.Color(1, 1, 1, s.SheenWeight.Origin);
+            var psColor = ps?.Value.Numbers != null && ps.Value.Numbers.Length >= 3 ? Color(ps) : null;
+            if (psColor != null)
+            {
+                var tint = new[] { ValueMath.Clamp01(psColor[0]), ValueMath.Clamp01(psColor[1]), ValueMath.Clamp01(psColor[2]) };
+                var color = SurfaceInput.Color(tint[0], tint[1], tint[2], Origin(ps!));
+                s.SheenColor = mapPs != null ? Replacing(mapPs, ColorSpace.Srgb, color, s) : IsZero(tint) ? null : color;
+                if (s.SheenColor != null) s.SheenWeight = SurfaceInput.Scalar(1, Origin(ps!));
+            }
+            else
+            {
+                if (mapPs != null) s.SheenWeight = Replacing(mapPs, ColorSpace.Linear, ScalarOf(ps), s);
+                else if (ps != null && ps.Value.Scalar() > 0) s.SheenWeight = SurfaceInput.Scalar((float)ValueMath.Clamp01(ps.Value.Scalar()), Origin(ps));
+                if (s.SheenWeight != null) s.SheenColor = SurfaceInput.Color(1, 1, 1, s.SheenWeight.Origin);
+            }
 
             var pc = m.Find("Pc");
             var mapPc = m.FindTexture("map_Pc");
@@ -453,17 +475,19 @@ namespace MaterialConverter.Interpretation.Mtl
         {
             var ka = m.Find("Ka");
             var reflective = illum >= 3 && illum <= 8;
+            var kd = m.Find("Kd");
+            var chosen = ka != null && !AmbientTerm.IsDefault(Color(ka), kd != null ? Color(kd) : null);
             if (ka != null && !IsZero(Color(ka)) && !(exporter.IsPrincipledBlender && reflective))
-                s.Diagnostics.Add(Severity.Lost, MtlInterpretationCodes.AmbientLost, ka.Location,
+                s.Diagnostics.Add(chosen ? Severity.Lost : Severity.Info, chosen ? MtlInterpretationCodes.AmbientLost : MtlInterpretationCodes.AmbientComputed, ka.Location,
                     "Ka " + Describe(Color(ka)) + " is an ambient term; a physically based renderer computes ambient light itself.", "not used");
             var mapKa = m.FindTexture("map_Ka");
             if (mapKa != null)
-                s.Diagnostics.Add(Severity.Lost, MtlInterpretationCodes.AmbientLost, mapKa.Location,
+                s.Diagnostics.Add(Severity.Info, MtlInterpretationCodes.AmbientComputed, mapKa.Location,
                     "map_Ka '" + mapKa.PathAsWritten + "' is an ambient (often baked occlusion) map; Universal has no ambient input.", "not used");
             foreach (var texture in m.Textures)
             {
                 if (!texture.Slot.StartsWith("refl", StringComparison.OrdinalIgnoreCase)) continue;
-                s.Diagnostics.Add(Severity.Lost, MtlInterpretationCodes.ReflectionMapLost, texture.Location,
+                s.Diagnostics.Add(Severity.Info, MtlInterpretationCodes.ReflectionMapLost, texture.Location,
                     "The reflection map '" + texture.PathAsWritten + "' fakes mirror reflections; Octane traces them.", "not used");
             }
             foreach (var texture in m.Textures)
@@ -495,8 +519,9 @@ namespace MaterialConverter.Interpretation.Mtl
                         || (name == "-mm" && texture.Slot != "disp")
                         || ((name == "-blendu" || name == "-blendv") && option.Value.Trim().Equals("off", StringComparison.OrdinalIgnoreCase));
                     if (!ignored) continue;
-                    diagnostics.Add(Severity.Info, MtlInterpretationCodes.MapOptionIgnored, texture.Location,
-                        texture.Slot + " option " + option.Key + " " + option.Value + " has no Octane equivalent.", "ignored");
+                    var changesTexels = name == "-mm" || name == "-t";
+                    diagnostics.Add(changesTexels ? Severity.Approximated : Severity.Info, changesTexels ? MtlInterpretationCodes.MapOptionApproximated : MtlInterpretationCodes.MapOptionIgnored, texture.Location,
+                        texture.Slot + " option " + option.Key + " " + option.Value + " has no Octane equivalent.", changesTexels ? "used the map as is" : "ignored");
                 }
             }
         }

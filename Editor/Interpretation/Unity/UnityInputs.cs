@@ -155,8 +155,10 @@ namespace MaterialConverter.Interpretation.Unity
         }
 
         /// <summary>
-        /// roughness = 1 - smoothness. From a map's channel times <paramref name="scale"/> (HDRP: lerp(min, max, channel)): an
-        /// inverted map is exact for scale 1 (min 0, max 1); other scales are approximated by the inverted map and reported.
+        /// roughness = 1 - smoothness. From a map's channel: smoothness = lerp(min, max, channel) (Standard and URP: min 0, max the
+        /// scale; HDRP: _SmoothnessRemapMin/Max), so roughness = (1 - min) + (min - max) x channel, written exactly as an affine
+        /// input (texture math nodes; the image's own invert when it is 1 - channel). A map whose file is missing leaves the value at
+        /// a white texel, as Unity's "white" default texture gives.
         /// </summary>
         public SurfaceInput Roughness(UnityTextureProperty? map, TextureChannel channel, float min, float max, string scaleName, float constantSmoothness, string constantName, string? tilingFrom)
         {
@@ -170,33 +172,67 @@ namespace MaterialConverter.Interpretation.Unity
             if (min == max)
                 return SurfaceInput.Scalar(ValueMath.Clamp01(1 - min), new ValueOrigin("1 - " + scaleName + " " + F(min) + " (the map cannot change it)", FloatProperty(scaleName)?.Location ?? at));
             var texture = Texture(map, ColorSpace.Linear, channel, tilingFrom);
-            texture.Invert = true;
-            var origin = new ValueOrigin("1 - " + channelName + (max != 1 || min != 0 ? " x " + scaleName : ""), at);
-            if (min != 0 || max != 1)
-                Diagnostics.Add(Severity.Approximated, UnityInterpretationCodes.RemapApproximated, FloatProperty(scaleName)?.Location ?? at,
-                    "Smoothness is " + (min == 0 ? scaleName + " " + F(max) + " x " + channelName : "remapped to " + F(min) + ".." + F(max) + " from " + channelName)
-                    + "; roughness 1 - smoothness of a scaled map needs an offset no node adds.",
-                    "used 1 - " + channelName + " (off by at most " + F(Math.Max(Math.Abs(1 - max), Math.Abs(min))) + ")");
-            return SurfaceInput.FromTexture(texture, origin);
+            var smoothness = min == 0 && max == 1 ? channelName
+                : min == 0 ? scaleName + " " + F(max) + " x " + channelName
+                : "lerp(" + F(min) + ", " + F(max) + ", " + channelName + ")";
+            return SurfaceInput.Affine(1 - min, min - max, texture, new ValueOrigin("1 - " + smoothness, FloatProperty(scaleName)?.Location ?? at),
+                min == 0 && max == 1 ? null : "exact: offset + scale x map with texture math nodes");
+        }
+
+        /// <summary>
+        /// lerp(min, max, channel) of a mask map (HDRP's metallic remap) as an affine input: exact, and a missing map leaves max
+        /// (Unity's white default texture).
+        /// </summary>
+        public SurfaceInput Remapped(UnityTextureProperty map, TextureChannel channel, float min, float max, string minName, string maxName, string? tilingFrom)
+        {
+            var texture = Texture(map, ColorSpace.Linear, channel, tilingFrom);
+            var channelName = map.Name + "." + channel.ToString().Substring(0, 1).ToLowerInvariant();
+            var exact = min == 0 && max == 1;
+            return SurfaceInput.Affine(min, max - min, texture, new ValueOrigin(exact ? channelName : "lerp(" + minName + ", " + maxName + ", " + channelName + ")",
+                FloatProperty(maxName)?.Location ?? map.Location), exact ? null : "exact: offset + scale x map with texture math nodes");
         }
 
         /// <summary>
         /// A tangent-space normal map: Unity's convention is OpenGL (Y+), and its importer's flipGreenChannel marks a DirectX
-        /// file it flips on import; scale is the strength.
+        /// file it flips on import; scale is the strength. A file imported with Create from Grayscale is a height map that
+        /// Unity turns into normals: it becomes the surface's bump instead, and null is returned.
         /// </summary>
         public NormalMapInput? Normal(UnityTextureProperty? map, string scaleName, string? tilingFrom)
         {
             if (map == null) return null;
+            if (map.ConvertToNormalMap == true)
+            {
+                HeightAsBump(map, scaleName, tilingFrom);
+                return null;
+            }
             return new NormalMapInput(Texture(map, ColorSpace.Linear, TextureChannel.Default, tilingFrom), Float(scaleName, 1),
                 map.FlipGreenChannel == true ? NormalConvention.DirectX : NormalConvention.OpenGl, new ValueOrigin(map.Name, map.Location),
                 map.FlipGreenChannel.HasValue);
+        }
+
+        /// <summary>
+        /// Unity derives the normals from the height's slope per texel, scaled by the importer's Bumpiness (heightmapScale,
+        /// default 0.25) and the material's normal scale; Octane's bump height is in metres. Bumpiness 0.25 and scale 1 are
+        /// Octane's default bump height, and each scales it in proportion; the texel size Unity's slope depends on is unknown.
+        /// </summary>
+        private void HeightAsBump(UnityTextureProperty map, string scaleName, string? tilingFrom)
+        {
+            const double unityDefaultBumpiness = 0.25;
+            var bumpiness = map.HeightmapScale ?? unityDefaultBumpiness;
+            var scale = Float(scaleName, 1);
+            var height = (float)(HeightScales.Bump * bumpiness / unityDefaultBumpiness * scale);
+            Surface.Bump = new BumpInput(Texture(map, ColorSpace.Linear, TextureChannel.Default, tilingFrom), height,
+                new ValueOrigin(map.Name + " (Create from Grayscale, Bumpiness " + F((float)bumpiness) + ") x " + scaleName, map.Location));
+            Diagnostics.Add(Severity.Approximated, UnityInterpretationCodes.HeightInNormalSlot, map.Location,
+                map.Name + " '" + Describe(map) + "' is a height map that Unity turns into normals at import (Create from Grayscale" + (map.HeightmapScale == null ? "" : ", Bumpiness " + F((float)bumpiness)) + ").",
+                "used it as a bump map of height " + F(height) + " m (Octane's default bump height x Bumpiness / 0.25 x " + scaleName + " " + F(scale) + "); Unity's slope is per texel, so compare the strength in a render");
         }
 
         /// <summary>Occlusion maps darken ambient light only: Octane traces it, and neither target has an input for a baked one.</summary>
         public void OcclusionLost(UnityTextureProperty? map, string strengthName, string channel)
         {
             if (map == null) return;
-            Diagnostics.Add(Severity.Lost, UnityInterpretationCodes.OcclusionLost, map.Location,
+            Diagnostics.Add(Severity.Info, UnityInterpretationCodes.OcclusionLost, map.Location,
                 map.Name + " '" + Describe(map) + "' (" + channel + ", " + strengthName + " " + F(Float(strengthName, 1)) + ") darkens ambient light only. Neither Octane target "
                 + "(Universal, Standard surface) has an ambient-occlusion input, and Octane traces occlusion itself.", "not used");
         }
@@ -216,6 +252,15 @@ namespace MaterialConverter.Interpretation.Unity
                 ? SurfaceInput.Color(normalised[0], normalised[1], normalised[2], new ValueOrigin(name, property.Location))
                 : SurfaceInput.Product(normalised, Texture(map, ColorSpace.Srgb, TextureChannel.Default, tilingFrom), new ValueOrigin(name + " x " + map.Name, map.Location));
             Surface.EmissionStrength = SurfaceInput.Scalar(strength, new ValueOrigin(strength > 1 ? "peak of " + colorName + " (HDR)" : colorName, property.Location));
+        }
+
+        /// <summary>A colour input with its constant part scaled by <paramref name="factor"/> (a mapped colour keeps its map).</summary>
+        public static SurfaceInput Scaled(SurfaceInput color, float factor)
+        {
+            var c = color.Constant ?? new[] { 1f, 1f, 1f };
+            var scaled = new[] { c[0] * factor, c[c.Length > 1 ? 1 : 0] * factor, c[c.Length > 2 ? 2 : 0] * factor };
+            return color.Texture != null ? SurfaceInput.Product(scaled, color.Texture, color.Origin, color.Note)
+                : SurfaceInput.Color(scaled[0], scaled[1], scaled[2], color.Origin, color.Note);
         }
 
         public static string Describe(UnityTextureProperty t) => t.AssetPath ?? "guid " + t.Guid;

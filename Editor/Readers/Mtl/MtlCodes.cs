@@ -5,7 +5,7 @@ namespace MaterialConverter.Readers.Mtl
     /// Stable diagnostic codes of the MTL reader. The table in Documentation~/diagnostics-mtl.md gives each one's severity,
     /// meaning and what the reader did; never renumber, only add. Every code is reported with file:line:column.
     /// </summary>
-    public static class MtlCodes
+    internal static class MtlCodes
     {
         /// <summary>Error: the file is larger than <see cref="MtlReaderOptions.MaxFileSize"/>; nothing was read.</summary>
         public const string FileTooLarge = "MTL001";
@@ -43,7 +43,7 @@ namespace MaterialConverter.Readers.Mtl
         // the interpreter raises them (MaterialConverter.Interpretation.Mtl.MtlInterpretationCodes), as the reader keeps values as written.
         /// <summary>Error: a map statement without a file name; ignored.</summary>
         public const string MissingFileName = "MTL023";
-        /// <summary>Lost: an unknown map option; skipped with the arguments that follow it.</summary>
+        /// <summary>Info: an unknown map option (no MTL reader applies it); skipped with the arguments that follow it, kept as written.</summary>
         public const string UnknownOption = "MTL024";
         /// <summary>Error: a map option whose argument is missing or invalid; the option was ignored.</summary>
         public const string BadOptionArgument = "MTL025";
@@ -58,5 +58,7 @@ namespace MaterialConverter.Readers.Mtl
         public const string UnclosedQuote = "MTL030";
         /// <summary>A control character (NUL and other C0 codes but tab and line breaks) was read as a space.</summary>
         public const string ControlCharacter = "MTL031";
+        /// <summary>A map's file name as read names no file, but a longer or shorter run of its words does (names with spaces); that file is used.</summary>
+        public const string FileNameFromDisk = "MTL032";
     }
 }

@@ -5,7 +5,7 @@ namespace MaterialConverter.Readers.Mtl
     /// Stable diagnostic codes of the OBJ material scan (<see cref="ObjMaterialScanner"/>); documented in
     /// Documentation~/diagnostics-mtl.md. Never renumber, only add.
     /// </summary>
-    public static class ObjCodes
+    internal static class ObjCodes
     {
         /// <summary>Error: the OBJ is larger than <see cref="ObjScanOptions.MaxFileSize"/>; nothing was scanned.</summary>
         public const string FileTooLarge = "OBJ001";
@@ -27,5 +27,7 @@ namespace MaterialConverter.Readers.Mtl
         public const string UndefinedMaterial = "OBJ009";
         /// <summary>Error: an mtllib or usemtl line longer than <see cref="ObjScanOptions.MaxLineLength"/>; skipped.</summary>
         public const string LineTooLong = "OBJ010";
+        /// <summary>Info: no name on an mtllib line exists, nor the whole line as one file name (each name missing is an OBJ004).</summary>
+        public const string LineUnresolved = "OBJ020";
     }
 }

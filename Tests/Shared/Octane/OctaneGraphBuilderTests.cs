@@ -152,6 +152,59 @@ namespace MaterialConverter.Tests.Octane
         }
 
         [Test]
+        public void GivenAnEmissionMapThatIsMissingWithNoFactor_WhenBuilt_ThenNothingEmitsAndTheMapIsReported()
+        {
+            var s = new SurfaceDescription("glow") { EmissionColor = SurfaceInput.FromTexture(new TextureReference("/t/glow.png", ColorSpace.Srgb) { IsMissing = true }, s_Origin) };
+
+            var build = OctaneGraphBuilder.Build(s, OctaneTarget.Universal);
+
+            Assert.That(build.Material.FindPin("emission"), Is.Null, "no Texture emission node left to emit Octane's default");
+            Assert.That(build.Diagnostics.Select(d => d.Code), Has.Member(OctaneBuildCodes.MissingTexture));
+        }
+
+        [Test]
+        public void GivenAMappedBaseWeight_WhenBuiltAsUniversal_ThenTheAlbedoIsMultipliedByItsMap()
+        {
+            var s = new SurfaceDescription("weighted")
+            {
+                BaseColor = SurfaceInput.Color(0.5f, 0.25f, 1f, s_Origin),
+                BaseWeight = SurfaceInput.Product(new[] { 0.5f }, new TextureReference("/t/weight.png", ColorSpace.Linear), s_Origin),
+            };
+            var build = OctaneGraphBuilder.Build(s, OctaneTarget.Universal);
+
+            var multiply = build.Material.FindPin("albedo")!.Target!;
+            Assert.That(multiply.Type, Is.EqualTo(OctaneNodeTypes.Multiply));
+            Assert.That(Value(multiply.FindPin("texture1")!.Inline!), Is.EqualTo(new[] { 0.25f, 0.125f, 0.5f }).Within(1e-6), "colour x the weight's constant part");
+            Assert.That(multiply.FindPin("texture2")!.Target!.Attributes.Single(a => a.Name == "filename").Text, Does.EndWith("weight.png"));
+        }
+
+        [Test]
+        public void GivenOnlyAMappedBaseWeight_WhenBuiltAsUniversal_ThenTheDefaultBaseColourIsMultipliedByIt()
+        {
+            var s = new SurfaceDescription("weighted") { BaseWeight = SurfaceInput.FromTexture(new TextureReference("/t/weight.png", ColorSpace.Linear), s_Origin) };
+
+            var multiply = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material.FindPin("albedo")!.Target!;
+
+            Assert.That(multiply.Type, Is.EqualTo(OctaneNodeTypes.Multiply));
+            Assert.That(Value(multiply.FindPin("texture1")!.Inline!), Is.EqualTo(new[] { 0.8f, 0.8f, 0.8f }).Within(1e-6), "the base colour's default 0.8");
+        }
+
+        [TestCase(1f, 0.8f)]
+        [TestCase(0.5f, 0.5f)]
+        [TestCase(0f, 0.2f)]
+        public void GivenTransmissionOnAMetal_WhenBuiltAsUniversal_ThenOnlyTheDielectricPartDarkensTheAlbedo(float metallic, float albedo)
+        {
+            var s = new SurfaceDescription("metal glass")
+            {
+                BaseColor = SurfaceInput.Color(0.8f, 0.8f, 0.8f, s_Origin),
+                Metalness = SurfaceInput.Scalar(metallic, s_Origin),
+                TransmissionWeight = SurfaceInput.Scalar(0.75f, s_Origin),
+            };
+            var material = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material;
+            Assert.That(Value(material.FindPin("albedo")!.Inline!)[0], Is.EqualTo(albedo).Within(1e-6), "0.8 x (1 - 0.75 x (1 - metallic)): a metal's albedo is its reflection");
+        }
+
+        [Test]
         public void GivenEmissionBumpDisplacement_WhenBuilt_ThenDedicatedNodesAreLinked()
         {
             var s = new SurfaceDescription("m")

@@ -1,9 +1,12 @@
 using System;
 using System.Linq;
+using MaterialConverter.Interpretation;
 using MaterialConverter.Interpretation.Unity;
 using MaterialConverter.Model.Diagnostics;
+using MaterialConverter.Model.Options;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
+using MaterialConverter.Octane.Building;
 using MaterialConverter.Readers.UnityMaterial;
 using NUnit.Framework;
 
@@ -37,7 +40,9 @@ namespace MaterialConverter.Tests.Unity
             return all[0];
         }
 
-        private static string File(SurfaceInput? input) => input?.Texture == null ? "" : System.IO.Path.GetFileName(input.Texture.Path);
+        private static string File(SurfaceInput? input) => input?.Texture == null ? "" : File(input.Texture);
+
+        private static string File(TextureReference texture) => System.IO.Path.GetFileName(texture.Path);
 
         // ---- Standard ----
 
@@ -89,19 +94,25 @@ namespace MaterialConverter.Tests.Unity
             var s = new SnapshotBuilder(Standard).F("_Metallic", 0.3).F("_GlossMapScale", 1).T("_MetallicGlossMap", "mg.png").K("_METALLICGLOSSMAP").Interpret();
 
             Assert.That(s.Metalness!.Texture!.Channel, Is.EqualTo(TextureChannel.Red));
-            Assert.That(s.Metalness.Constant, Is.Null, "_Metallic is ignored once the map is used");
+            Assert.That(s.Metalness.Constant, Is.EqualTo(new[] { 1f }), "_Metallic is ignored once the map is used; a missing map is Unity's white default");
             Assert.That(s.SpecularRoughness!.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
-            Assert.That(s.SpecularRoughness.Texture.Invert, Is.True);
+            Assert.That(s.SpecularRoughness.Offset, Is.EqualTo(1f), "roughness = 1 - a");
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { -1f }));
             Assert.That(File(s.SpecularRoughness), Is.EqualTo("mg.png"));
         }
 
         [Test]
-        public void Standard_GlossMapScale_BelowOneIsApproximatedAndZeroIsExactlyFullyRough()
+        public void Standard_GlossMapScale_BelowOneIsExactlyOneMinusScaleTimesAlphaAndZeroIsFullyRough()
         {
             var half = new SnapshotBuilder(Standard).F("_GlossMapScale", 0.5).T("_MetallicGlossMap", "mg.png").K("_METALLICGLOSSMAP").Interpret();
             var zero = new SnapshotBuilder(Standard).F("_GlossMapScale", 0).T("_MetallicGlossMap", "mg.png").K("_METALLICGLOSSMAP").Interpret();
 
-            Assert.That(One(half, UnityInterpretationCodes.RemapApproximated).Severity, Is.EqualTo(Severity.Approximated));
+            Assert.That(half.SpecularRoughness!.Offset, Is.EqualTo(1f));
+            Assert.That(half.SpecularRoughness.Constant, Is.EqualTo(new[] { -0.5f }), "roughness = 1 - 0.5 a");
+            Assert.That(half.SpecularRoughness.Note, Does.Contain("exact"), "the surface description says it is exact");
+            Assert.That(half.Diagnostics.Where(d => d.Code == "UMAT104"), Is.Empty, "no longer approximated");
+            var range = MaterialConverter.Octane.Building.OctaneGraphBuilder.Build(half, MaterialConverter.Model.Options.OctaneTarget.Universal).Material.FindPin("roughness")!.Target!;
+            Assert.That(range.Type, Is.EqualTo(MaterialConverter.Octane.Catalogue.OctaneNodeTypes.Range));
             Assert.That(zero.SpecularRoughness!.Constant, Is.EqualTo(new[] { 1f }));
             Assert.That(zero.SpecularRoughness.Texture, Is.Null);
         }
@@ -114,7 +125,7 @@ namespace MaterialConverter.Tests.Unity
 
             Assert.That(File(s.SpecularRoughness), Is.EqualTo("albedo.png"));
             Assert.That(s.SpecularRoughness!.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
-            Assert.That(s.SpecularRoughness.Texture.Invert, Is.True);
+            Assert.That(s.SpecularRoughness.Offset, Is.EqualTo(1f), "1 - a");
         }
 
         [Test]
@@ -146,17 +157,17 @@ namespace MaterialConverter.Tests.Unity
             Assert.That(alone.Bump.Texture.Channel, Is.EqualTo(TextureChannel.Green));
             Assert.That(One(alone, UnityInterpretationCodes.Parallax).Severity, Is.EqualTo(Severity.Approximated));
             Assert.That(withNormal.Bump, Is.Null);
-            Assert.That(One(withNormal, UnityInterpretationCodes.Parallax).Severity, Is.EqualTo(Severity.Lost));
+            Assert.That(One(withNormal, UnityInterpretationCodes.ParallaxUnused).Severity, Is.EqualTo(Severity.Lost));
         }
 
         [Test]
-        public void Standard_OcclusionMap_IsLostWithItsStrength()
+        public void Standard_OcclusionMap_IsInformationWithItsStrength()
         {
             var s = new SnapshotBuilder(Standard).F("_OcclusionStrength", 0.23).T("_OcclusionMap", "ao.png").Interpret();
 
-            var lost = One(s, UnityInterpretationCodes.OcclusionLost);
-            Assert.That(lost.Severity, Is.EqualTo(Severity.Lost));
-            StringAssert.Contains("_OcclusionStrength 0.23", lost.Message);
+            var occlusion = One(s, UnityInterpretationCodes.OcclusionLost);
+            Assert.That(occlusion.Severity, Is.EqualTo(Severity.Info), "Octane computes occlusion");
+            StringAssert.Contains("_OcclusionStrength 0.23", occlusion.Message);
         }
 
         [Test]
@@ -255,8 +266,57 @@ namespace MaterialConverter.Tests.Unity
 
             Assert.That(s.Metalness!.Constant, Is.EqualTo(new[] { 0f }));
             Assert.That(File(s.SpecularRoughness), Is.EqualTo("sg.png"));
-            Assert.That(s.SpecularRoughness!.Texture!.Invert, Is.True);
-            Assert.That(One(s, UnityInterpretationCodes.SpecularWorkflow).Severity, Is.EqualTo(Severity.Approximated));
+            Assert.That(s.SpecularRoughness!.Offset, Is.EqualTo(1f), "1 - a");
+            Assert.That(One(s, UnityInterpretationCodes.SpecularWorkflowApproximated).Severity, Is.EqualTo(Severity.Approximated));
+            Assert.That(s.Diagnostics.Any(d => d.Code == UnityInterpretationCodes.SpecularWorkflow), Is.False, "the exact conversion is another code");
+        }
+
+        [Test]
+        public void GivenAHeightMapInTheNormalSlot_WhenInterpreted_ThenItIsABumpWhoseHeightFollowsBumpinessAndScale()
+        {
+            var builder = new SnapshotBuilder(Standard).F("_BumpScale", 2).T("_BumpMap", "height.png").K("_NORMALMAP");
+            builder.Snapshot.Textures[0].IsNormalMap = true;
+            builder.Snapshot.Textures[0].ConvertToNormalMap = true;
+            builder.Snapshot.Textures[0].HeightmapScale = 0.125;
+
+            var s = builder.Interpret();
+
+            Assert.That(s.Normal, Is.Null, "the file holds heights, not normals");
+            Assert.That(File(s.Bump!.Texture), Is.EqualTo("height.png"));
+            Assert.That(s.Bump.Texture.ColorSpace, Is.EqualTo(ColorSpace.Linear));
+            Assert.That(s.Bump.Height, Is.EqualTo(HeightScales.Bump * 0.125 / 0.25 * 2).Within(1e-9), "Octane's default height x Bumpiness / 0.25 x _BumpScale");
+            var note = One(s, UnityInterpretationCodes.HeightInNormalSlot);
+            Assert.That(note.Severity, Is.EqualTo(Severity.Approximated));
+            StringAssert.Contains("Create from Grayscale, Bumpiness 0.125", note.Message);
+            var graph = OctaneGraphBuilder.Build(s, OctaneTarget.Universal).Material;
+            Assert.That(graph.FindPin("normal"), Is.Null);
+            Assert.That(graph.FindPin("bump")!.Target, Is.Not.Null, "linked as Octane's bump");
+        }
+
+        [Test]
+        public void GivenANormalMapImportedAsNormals_WhenInterpreted_ThenItStaysANormalMap()
+        {
+            var builder = new SnapshotBuilder(Standard).T("_BumpMap", "n.png").K("_NORMALMAP");
+            builder.Snapshot.Textures[0].IsNormalMap = true;
+            builder.Snapshot.Textures[0].ConvertToNormalMap = false;
+
+            var s = builder.Interpret();
+
+            Assert.That(File(s.Normal!.Texture), Is.EqualTo("n.png"));
+            Assert.That(s.Bump, Is.Null);
+            Assert.That(s.Diagnostics.Where(d => d.Code == UnityInterpretationCodes.HeightInNormalSlot), Is.Empty);
+        }
+
+        [Test]
+        public void GivenAHeightMapInTheNormalSlotAndAParallaxMap_WhenInterpreted_ThenTheParallaxMapIsNotUsed()
+        {
+            var builder = new SnapshotBuilder(Standard).T("_BumpMap", "height.png").T("_ParallaxMap", "p.png").K("_NORMALMAP", "_PARALLAXMAP");
+            builder.Snapshot.Textures[0].ConvertToNormalMap = true;
+
+            var s = builder.Interpret();
+
+            Assert.That(File(s.Bump!.Texture), Is.EqualTo("height.png"), "the normal slot's heights shape the surface");
+            Assert.That(One(s, UnityInterpretationCodes.ParallaxUnused).Severity, Is.EqualTo(Severity.Lost));
         }
 
         // ---- URP Lit ----
@@ -297,7 +357,8 @@ namespace MaterialConverter.Tests.Unity
 
             Assert.That(s.Metalness!.Texture!.Channel, Is.EqualTo(TextureChannel.Red));
             Assert.That(File(s.SpecularRoughness), Is.EqualTo("m.png"));
-            One(s, UnityInterpretationCodes.RemapApproximated);
+            Assert.That(s.SpecularRoughness!.Offset, Is.EqualTo(1f));
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { -0.5f }), "1 - _Smoothness x a, exactly");
         }
 
         [TestCase(0, false)]
@@ -328,7 +389,7 @@ namespace MaterialConverter.Tests.Unity
                 .K("_NORMALMAP", "_PARALLAXMAP", "_OCCLUSIONMAP").Interpret();
 
             Assert.That(s.Normal!.Strength, Is.EqualTo(0.5f));
-            Assert.That(One(s, UnityInterpretationCodes.Parallax).Severity, Is.EqualTo(Severity.Lost));
+            Assert.That(One(s, UnityInterpretationCodes.ParallaxUnused).Severity, Is.EqualTo(Severity.Lost));
             One(s, UnityInterpretationCodes.OcclusionLost);
             var noKeyword = new SnapshotBuilder(Urp).T("_OcclusionMap", "ao.png").Interpret();
             Assert.That(noKeyword.Diagnostics.Any(d => d.Code == UnityInterpretationCodes.OcclusionLost), Is.False, "URP samples occlusion only with _OCCLUSIONMAP");
@@ -393,10 +454,16 @@ namespace MaterialConverter.Tests.Unity
             Assert.That(s.Metalness!.Texture!.Channel, Is.EqualTo(TextureChannel.Red));
             Assert.That(s.Metalness.Constant, Is.EqualTo(new[] { 0.5f }), "lerp(0, 0.5, R)");
             Assert.That(s.SpecularRoughness!.Texture!.Channel, Is.EqualTo(TextureChannel.Alpha));
-            Assert.That(s.SpecularRoughness.Texture.Invert, Is.True);
+            Assert.That(s.SpecularRoughness.Offset, Is.EqualTo(1f));
+            Assert.That(s.SpecularRoughness.Constant, Is.EqualTo(new[] { -1f }));
             StringAssert.Contains("green", One(s, UnityInterpretationCodes.OcclusionLost).Message);
-            var remapped = new SnapshotBuilder(Hdrp).F("_SmoothnessRemapMin", 0.2).F("_SmoothnessRemapMax", 0.8).T("_MaskMap", "mask.png").K("_MASKMAP").Interpret();
-            One(remapped, UnityInterpretationCodes.RemapApproximated);
+            var remapped = new SnapshotBuilder(Hdrp).F("_SmoothnessRemapMin", 0.2).F("_SmoothnessRemapMax", 0.8).F("_MetallicRemapMin", 0.1).F("_MetallicRemapMax", 0.6)
+                .T("_MaskMap", "mask.png").K("_MASKMAP").Interpret();
+            Assert.That(remapped.SpecularRoughness!.Offset, Is.EqualTo(0.8f).Within(1e-6f), "1 - lerp(0.2, 0.8, a) = 0.8 - 0.6 a");
+            Assert.That(remapped.SpecularRoughness.Constant![0], Is.EqualTo(-0.6f).Within(1e-6f));
+            Assert.That(remapped.Metalness!.Offset, Is.EqualTo(0.1f).Within(1e-6f), "lerp(0.1, 0.6, r) = 0.1 + 0.5 r");
+            Assert.That(remapped.Metalness.Constant![0], Is.EqualTo(0.5f).Within(1e-6f));
+            Assert.That(remapped.Diagnostics.Where(d => d.Code == "UMAT104"), Is.Empty, "written exactly");
         }
 
         [Test]
@@ -412,7 +479,7 @@ namespace MaterialConverter.Tests.Unity
         [TestCase(1, "displacement")]
         [TestCase(3, "displacement")]
         [TestCase(2, "bump")]
-        [TestCase(0, "lost")]
+        [TestCase(0, "unused")]
         public void Hdrp_HeightMap_FollowsTheDisplacementMode(int mode, string expected)
         {
             var s = new SnapshotBuilder(Hdrp).F("_DisplacementMode", mode).F("_HeightAmplitude", 0.04).F("_HeightCenter", 0.5).T("_HeightMap", "h.png").K("_HEIGHTMAP").Interpret();
@@ -424,7 +491,7 @@ namespace MaterialConverter.Tests.Unity
                 Assert.That(s.Displacement.Amount, Is.EqualTo(0.04f).Within(1e-6f));
                 Assert.That(s.Displacement.MidLevel, Is.EqualTo(0.5f));
             }
-            if (expected == "lost") Assert.That(One(s, UnityInterpretationCodes.Parallax).Severity, Is.EqualTo(Severity.Lost));
+            if (expected == "unused") Assert.That(One(s, UnityInterpretationCodes.KeywordOff).Severity, Is.EqualTo(Severity.Info), "HDRP does not use the map either");
         }
 
         [Test]
@@ -559,18 +626,19 @@ namespace MaterialConverter.Tests.Unity
             StringAssert.Contains("Texture2D_abc", One(s, UnityInterpretationCodes.GuessUnused).Message);
         }
 
-        [TestCase(UnityShaderNames.BuiltinGuid, 46, UnityShaderFamily.Standard)]
-        [TestCase(UnityShaderNames.BuiltinGuid, 45, UnityShaderFamily.StandardSpecular)]
-        [TestCase("933532a4fcc9baf4fa0491de14d08ed7", 4800000, UnityShaderFamily.UrpLit)]
-        [TestCase("6e4ae4064600d784cac1e41a9e6f2e59", 4800000, UnityShaderFamily.HdrpLit)]
-        [TestCase("650dd9526735d5b46b79224bc6e94025", 4800000, UnityShaderFamily.Unlit)]
-        [TestCase("c4edd00ff2db5b24391a4fcb1762e459", 4800000, UnityShaderFamily.Unlit)]
-        [TestCase("bbe1e5f715b2d5d47bcef602f91dee54", -6465566751694194690, UnityShaderFamily.Unknown)]
-        public void ShaderReferencedByGuid_IsRecognised(string guid, long fileId, UnityShaderFamily expected)
+        [TestCase(UnityShaderNames.BuiltinGuid, 46, "Standard")]
+        [TestCase(UnityShaderNames.BuiltinGuid, 45, "StandardSpecular")]
+        [TestCase("933532a4fcc9baf4fa0491de14d08ed7", 4800000, "UrpLit")]
+        [TestCase("6e4ae4064600d784cac1e41a9e6f2e59", 4800000, "HdrpLit")]
+        [TestCase("650dd9526735d5b46b79224bc6e94025", 4800000, "Unlit")]
+        [TestCase("c4edd00ff2db5b24391a4fcb1762e459", 4800000, "Unlit")]
+        [TestCase("bbe1e5f715b2d5d47bcef602f91dee54", -6465566751694194690, "Unknown")]
+        public void ShaderReferencedByGuid_IsRecognised(string guid, long fileId, string expected)
         {
             var snapshot = new UnityMaterialSnapshot("m", new SourceLocation("m.mat")) { ShaderGuid = guid, ShaderFileId = fileId };
 
-            Assert.That(UnityShaders.Identify(snapshot, out _, out var how), Is.EqualTo(expected));
+            // The family is internal to the interpreters; NUnit's public test method names it as text.
+            Assert.That(UnityShaders.Identify(snapshot, out _, out var how).ToString(), Is.EqualTo(expected));
             StringAssert.Contains("GUID", how);
         }
     }

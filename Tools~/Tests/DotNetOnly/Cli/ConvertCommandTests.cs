@@ -50,7 +50,7 @@ namespace MaterialConverter.Tests.Cli
             var skin = report["files"]!.SelectMany(f => f["materials"]!).First(m => (string?)m["name"] == "Skin");
             Assert.That((string?)skin["output"], Is.EqualTo("spider/Skin.ocs"));
             Assert.That((string?)skin["surface"]!["channels"]!["baseColor"]!["origin"], Does.StartWith("Kd x map_Kd @ "));
-            Assert.That(skin["diagnostics"]!.Any(d => (string?)d["code"] == "MTL106"), Is.True, "the dropped Ka is named");
+            Assert.That(skin["diagnostics"]!.Any(d => (string?)d["code"] == "MTL134" && (string?)d["severity"] == "info"), Is.True, "the unused Ka 0.2, the format's default, is named as information");
             Assert.That(output, Does.Contain("13 material(s) from 7 file(s): 13 written"));
             var formats = report["files"]!.Select(f => (string?)f["format"]).Distinct().OrderBy(f => f).ToArray();
             Assert.That(formats, Is.EqualTo(new[] { "fbx", "gltf", "obj" }), "the samples cover FBX and glTF as well as OBJ/MTL");
@@ -79,6 +79,39 @@ namespace MaterialConverter.Tests.Cli
             var first = File.ReadAllBytes(Path.Combine(outDir, "spider", "Skin.ocs"));
             Assert.That(Run(out var output, out var error, "convert", Samples, "--out", outDir), Is.EqualTo(ConvertCommand.Converted), output + error);
             Assert.That(File.ReadAllBytes(Path.Combine(outDir, "spider", "Skin.ocs")), Is.EqualTo(first), "deterministic output");
+        }
+
+        [Test]
+        public void GivenAConversion_WhenItsManifestIsRead_ThenItIsTheEditorsManifestFormatWithEveryFileMatconvWrote()
+        {
+            var outDir = Path.Combine(m_Folder, "out");
+            Assert.That(Run(out _, out _, "convert", Samples, "--out", outDir), Is.EqualTo(ConvertCommand.Converted));
+
+            var manifest = ConversionManifest.FromJson(File.ReadAllText(Path.Combine(outDir, OutputManifest.FileName)));
+
+            Assert.That(manifest.ReadProblem, Is.Null);
+            var skin = manifest.Find("spider/Skin.ocs")!;
+            Assert.That(skin.Kind, Is.EqualTo(OutputKind.Ocs));
+            Assert.That(skin.Material, Is.EqualTo("Skin"));
+            Assert.That(skin.Hash, Is.EqualTo(ContentHash.Of(File.ReadAllBytes(Path.Combine(outDir, "spider", "Skin.ocs")))));
+            Assert.That(manifest.Find(ConvertCommand.ReportFileName)!.Kind, Is.EqualTo(OutputKind.Report));
+            Assert.That(manifest.Find("SPIDER/skin.ocs"), Is.SameAs(skin), "one case rule for both hosts: paths compare without case");
+        }
+
+        [Test]
+        public void GivenAManifestInMatconvsEarlierFormat_WhenRunAgain_ThenItsFilesAreStillMatconvsToReplace()
+        {
+            var outDir = Path.Combine(m_Folder, "out");
+            Assert.That(Run(out _, out _, "convert", Samples, "--out", outDir), Is.EqualTo(ConvertCommand.Converted));
+            var skin = Path.Combine(outDir, "spider", "Skin.ocs");
+            File.WriteAllText(skin, "stale graph");
+            var legacy = new JObject();
+            foreach (var entry in ConversionManifest.FromJson(File.ReadAllText(Path.Combine(outDir, OutputManifest.FileName))).Entries)
+                legacy[entry.Path] = entry.Path == "spider/Skin.ocs" ? ContentHash.Of(File.ReadAllBytes(skin)) : entry.Hash;
+            File.WriteAllText(Path.Combine(outDir, OutputManifest.FileName), legacy.ToString());
+
+            Assert.That(Run(out var output, out var error, "convert", Samples, "--out", outDir), Is.EqualTo(ConvertCommand.Converted), output + error);
+            Assert.That(File.ReadAllText(skin), Does.StartWith("<?xml"), "recorded by the old manifest, unchanged since: replaced");
         }
 
         [Test]
