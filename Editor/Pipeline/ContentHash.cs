@@ -11,13 +11,20 @@ namespace MaterialConverter.Pipeline
     {
         public static string Of(byte[] bytes)
         {
-            using (var sha = SHA256.Create())
-            {
-                var hash = sha.ComputeHash(bytes);
-                var text = new StringBuilder(hash.Length * 2);
-                foreach (var b in hash) text.Append(b.ToString("x2", System.Globalization.CultureInfo.InvariantCulture));
-                return text.ToString();
-            }
+            using (var sha = SHA256.Create()) return Hex(sha.ComputeHash(bytes));
+        }
+
+        /// <summary>The hash of what <paramref name="stream"/> reads from where it is to its end, read in pieces (a texture, a large report).</summary>
+        public static string Of(System.IO.Stream stream)
+        {
+            using (var sha = SHA256.Create()) return Hex(sha.ComputeHash(stream));
+        }
+
+        private static string Hex(byte[] hash)
+        {
+            var text = new StringBuilder(hash.Length * 2);
+            foreach (var b in hash) text.Append(b.ToString("x2", System.Globalization.CultureInfo.InvariantCulture));
+            return text.ToString();
         }
     }
 }

@@ -24,50 +24,83 @@ namespace MaterialConverter.Pipeline
         public static JObject Build(IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs, TimeSpan total)
         {
             var fileArray = new JArray();
-            var counts = new Dictionary<Severity, int>();
-            var materials = 0;
-            var review = 0;
-            foreach (var file in files)
-            {
-                var materialArray = new JArray();
-                foreach (var material in file.Materials)
-                {
-                    materials++;
-                    if (ReviewRule.AsksForReview(material)) review++;
-                    foreach (var d in material.Diagnostics) counts[d.Severity] = (counts.TryGetValue(d.Severity, out var n) ? n : 0) + d.Count;
-                    materialArray.Add(Material(material, outputs.TryGetValue(material, out var path) ? path : null));
-                }
-                foreach (var d in file.Diagnostics) counts[d.Severity] = (counts.TryGetValue(d.Severity, out var n) ? n : 0) + d.Count;
-                fileArray.Add(new JObject
-                {
-                    ["path"] = file.Path,
-                    ["format"] = file.Format,
-                    ["exporter"] = file.Exporter,
-                    ["readMs"] = Ms(file.ReadTime),
-                    ["diagnostics"] = DiagnosticsArray(file.Diagnostics),
-                    ["materials"] = materialArray,
-                });
-            }
+            foreach (var file in files) fileArray.Add(FileEntry(file, outputs));
             return new JObject
             {
                 ["schema"] = SchemaVersion,
                 ["tool"] = "matconv",
-                ["summary"] = new JObject
-                {
-                    ["files"] = files.Count,
-                    ["materials"] = materials,
-                    ["info"] = Count(counts, Severity.Info),
-                    ["approximated"] = Count(counts, Severity.Approximated),
-                    ["lost"] = Count(counts, Severity.Lost),
-                    ["errors"] = Count(counts, Severity.Error),
-                    ["reviewSuggested"] = review,
-                    ["totalMs"] = Ms(total),
-                },
+                ["summary"] = Summary(files, total),
                 ["files"] = fileArray,
             };
         }
 
         public static string ToText(JObject report) => report.ToString(Formatting.Indented);
+
+        /// <summary>
+        /// The same text as <c>ToText(Build(...))</c>, written to <paramref name="text"/> one file's entry at a time, so a run of
+        /// 10,000 materials never holds its whole report as objects or as one string.
+        /// </summary>
+        public static void Write(System.IO.TextWriter text, IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs, TimeSpan total)
+        {
+            var json = new JsonTextWriter(text) { Formatting = Formatting.Indented, CloseOutput = false };
+            json.WriteStartObject();
+            json.WritePropertyName("schema");
+            json.WriteValue(SchemaVersion);
+            json.WritePropertyName("tool");
+            json.WriteValue("matconv");
+            json.WritePropertyName("summary");
+            Summary(files, total).WriteTo(json);
+            json.WritePropertyName("files");
+            json.WriteStartArray();
+            foreach (var file in files) FileEntry(file, outputs).WriteTo(json);
+            json.WriteEndArray();
+            json.WriteEndObject();
+            json.Flush();
+        }
+
+        private static JObject Summary(IReadOnlyList<FileResult> files, TimeSpan total)
+        {
+            var counts = new Dictionary<Severity, int>();
+            var materials = 0;
+            var review = 0;
+            foreach (var file in files)
+            {
+                foreach (var material in file.Materials)
+                {
+                    materials++;
+                    if (ReviewRule.AsksForReview(material)) review++;
+                    foreach (var d in material.Diagnostics) counts[d.Severity] = (counts.TryGetValue(d.Severity, out var n) ? n : 0) + d.Count;
+                }
+                foreach (var d in file.Diagnostics) counts[d.Severity] = (counts.TryGetValue(d.Severity, out var n) ? n : 0) + d.Count;
+            }
+            return new JObject
+            {
+                ["files"] = files.Count,
+                ["materials"] = materials,
+                ["info"] = Count(counts, Severity.Info),
+                ["approximated"] = Count(counts, Severity.Approximated),
+                ["lost"] = Count(counts, Severity.Lost),
+                ["errors"] = Count(counts, Severity.Error),
+                ["reviewSuggested"] = review,
+                ["totalMs"] = Ms(total),
+            };
+        }
+
+        private static JObject FileEntry(FileResult file, IReadOnlyDictionary<MaterialResult, string> outputs)
+        {
+            var materialArray = new JArray();
+            foreach (var material in file.Materials)
+                materialArray.Add(Material(material, outputs.TryGetValue(material, out var path) ? path : null));
+            return new JObject
+            {
+                ["path"] = file.Path,
+                ["format"] = file.Format,
+                ["exporter"] = file.Exporter,
+                ["readMs"] = Ms(file.ReadTime),
+                ["diagnostics"] = DiagnosticsArray(file.Diagnostics),
+                ["materials"] = materialArray,
+            };
+        }
 
         private static JObject Material(MaterialResult result, string? output)
         {

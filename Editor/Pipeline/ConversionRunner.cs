@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Diagnostics;
 using System.Linq;
+using System.Threading.Tasks;
 using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.IO;
 using MaterialConverter.Readers.UnityMaterial;
@@ -142,30 +143,48 @@ namespace MaterialConverter.Pipeline
         /// <summary>
         /// Converts <paramref name="plan"/> on up to <paramref name="jobs"/> threads and hands the files back in plan order,
         /// each with <paramref name="perMaterial"/> (a preview) already run on every material, also in parallel. Files are
-        /// taken a few per thread at a time (<see cref="FilesPerJob"/>), so what is in flight stays bounded however long the
-        /// plan. Every stage works on its own file or material, and the run's shared caches (texture lookup, images) give
-        /// answers that do not depend on order, so output, report order and diagnostics are those of a one-thread run; with
-        /// one job nothing leaves the calling thread. Runs lazily, as the caller enumerates.
+        /// taken a few per thread at a time (<see cref="FilesPerJob"/>), the next few while the caller handles the last, so
+        /// what is in flight stays bounded however long the plan. Every stage works on its own file or material, and the
+        /// run's shared caches (texture lookup, images) give answers that do not depend on order, so output, report order and
+        /// diagnostics are those of a one-thread run; with one job nothing leaves the calling thread. Runs lazily, as the
+        /// caller enumerates.
         /// </summary>
         public IEnumerable<FileResult> ConvertAll(IReadOnlyList<string> plan, int jobs, Action<FileResult, MaterialResult>? perMaterial = null)
         {
             jobs = Math.Max(1, jobs);
             foreach (var file in plan)
                 if (FormatOf(file) is IExtractsImages extracts) m_Context.ImageFolderFor(m_FileSystem.GetFullPath(file), extracts.ImageFolderExtension);
-            var window = jobs == 1 ? 1 : jobs * FilesPerJob;
+            if (jobs == 1)
+            {
+                foreach (var path in plan)
+                {
+                    var file = Convert(path);
+                    if (perMaterial != null) foreach (var material in file.Materials) perMaterial(file, material);
+                    yield return file;
+                }
+                yield break;
+            }
+            var window = jobs * FilesPerJob;
+            var next = Task.Run(() => Batch(plan, 0, window, jobs, perMaterial));
             for (var start = 0; start < plan.Count; start += window)
             {
-                var first = start;
-                var files = ParallelWork.Map(Math.Min(window, plan.Count - start), jobs, i => Convert(plan[first + i]));
-                if (perMaterial != null)
-                {
-                    var materials = new List<KeyValuePair<FileResult, MaterialResult>>();
-                    foreach (var file in files)
-                        foreach (var material in file.Materials) materials.Add(new KeyValuePair<FileResult, MaterialResult>(file, material));
-                    ParallelWork.ForEach(materials, jobs, pair => perMaterial(pair.Key, pair.Value));
-                }
+                var files = next.GetAwaiter().GetResult();
+                var following = start + window;
+                if (following < plan.Count) next = Task.Run(() => Batch(plan, following, window, jobs, perMaterial));
                 foreach (var file in files) yield return file;
             }
+        }
+
+        /// <summary>Up to <paramref name="count"/> planned files from <paramref name="start"/>, converted and given their per-material step, in plan order.</summary>
+        private FileResult[] Batch(IReadOnlyList<string> plan, int start, int count, int jobs, Action<FileResult, MaterialResult>? perMaterial)
+        {
+            var files = ParallelWork.Map(Math.Min(count, plan.Count - start), jobs, i => Convert(plan[start + i]));
+            if (perMaterial == null) return files;
+            var materials = new List<KeyValuePair<FileResult, MaterialResult>>();
+            foreach (var file in files)
+                foreach (var material in file.Materials) materials.Add(new KeyValuePair<FileResult, MaterialResult>(file, material));
+            ParallelWork.ForEach(materials, jobs, pair => perMaterial(pair.Key, pair.Value));
+            return files;
         }
 
         /// <summary>How many files each thread has in flight: enough to even out files of different sizes, few enough to bound memory.</summary>

@@ -76,26 +76,34 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
         }
 
         /// <summary>
-        /// The report as pages, each built when enumerated (so one page is in memory at a time), keyed by their path: first
-        /// the main page at <paramref name="mainPage"/> ("report.html", or a path inside the output folder), then, when the
-        /// run has more than <see cref="MaterialsPerPage"/> materials, the section pages in <see cref="FilesFolder"/>
-        /// (<c>report_files/part-0001.html</c>, ...). Swatch files are expected in that folder too.
+        /// The report as pages, keyed by their path, each built when its function is called (from any thread; a host that
+        /// builds a few at a time holds only those): first the main page at <paramref name="mainPage"/> ("report.html", or a
+        /// path inside the output folder), then, when the run has more than <see cref="MaterialsPerPage"/> materials, the
+        /// section pages in <see cref="FilesFolder"/> (<c>report_files/part-0001.html</c>, ...). Swatch files are expected in
+        /// that folder too.
         /// </summary>
-        public static IEnumerable<KeyValuePair<string, string>> Pages(IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs,
+        public static IReadOnlyList<KeyValuePair<string, Func<string>>> Pages(IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs,
             string mainPage, string title = DefaultTitle)
         {
             var materials = MaterialsOf(files);
             var single = materials.Count <= MaterialsPerPage;
             var folder = FilesFolder(System.IO.Path.GetFileName(mainPage.Replace('\\', '/')));
             var prefix = folder + "/";
-            yield return new KeyValuePair<string, string>(mainPage, MainPage(files, materials, outputs, title, prefix,
-                i => single ? "#m" + (i + 1) : prefix + PartName(i / MaterialsPerPage) + "#m" + (i + 1), single));
-            if (single) yield break;
+            var pages = new List<KeyValuePair<string, Func<string>>>
+            {
+                new KeyValuePair<string, Func<string>>(mainPage, () => MainPage(files, materials, outputs, title, prefix,
+                    i => single ? "#m" + (i + 1) : prefix + PartName(i / MaterialsPerPage) + "#m" + (i + 1), single)),
+            };
+            if (single) return pages;
             var parts = (materials.Count + MaterialsPerPage - 1) / MaterialsPerPage;
             var back = "../" + System.IO.Path.GetFileName(mainPage.Replace('\\', '/'));
             var where = FilesFolder(mainPage) + "/";
             for (var part = 0; part < parts; part++)
-                yield return new KeyValuePair<string, string>(where + PartName(part), PartPage(materials, outputs, title, part, parts, back));
+            {
+                var index = part;
+                pages.Add(new KeyValuePair<string, Func<string>>(where + PartName(part), () => PartPage(materials, outputs, title, index, parts, back)));
+            }
+            return pages;
         }
 
         private static List<KeyValuePair<FileResult, MaterialResult>> MaterialsOf(IReadOnlyList<FileResult> files)

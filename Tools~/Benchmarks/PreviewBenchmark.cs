@@ -52,7 +52,8 @@ namespace MaterialConverter.Benchmarks
 
     /// <summary>
     /// The 1,000-material report (target: under 30 s): read the synthetic library, convert every material, preview it
-    /// (both swatches and the difference, with textures) and write report.html to a string.
+    /// (both swatches and the difference, with textures) and build report.html's pages as strings, on one thread. What
+    /// matconv does over a library on disk, on every core and with real decoding, is <see cref="ScaleBenchmark"/>'s.
     /// </summary>
     [MemoryDiagnoser]
     [SimpleJob(RunStrategy.Monitoring, launchCount: 1, warmupCount: 1, iterationCount: 3)]
@@ -78,7 +79,9 @@ namespace MaterialConverter.Benchmarks
                 file.Materials.Add(result);
             }
             var outputs = file.Materials.ToDictionary(m => m, m => "bench/" + m.Source.Name + ".ocs");
-            return HtmlReport.Write(new List<FileResult> { file }, outputs).Length;
+            var length = 0;
+            foreach (var page in HtmlReport.Pages(new List<FileResult> { file }, outputs, "report.html")) length += page.Value().Length;
+            return length;
         }
     }
 }

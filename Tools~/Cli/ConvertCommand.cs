@@ -180,9 +180,14 @@ namespace MaterialConverter.Cli
             }
             progress.Done();
 
-            var report = ConversionReport.Build(files, outputs, clock.Elapsed);
-            var reportProblem = manifest.Write(ReportFileName, System.Text.Encoding.UTF8.GetBytes(ConversionReport.ToText(report) + "\n"), force);
-            var htmlProblem = htmlReportPath != null ? PreviewOutput.WriteHtml(manifest, root, htmlReportPath, files, outputs, force) : null;
+            var elapsed = clock.Elapsed;
+            var reportProblem = manifest.Write(ReportFileName, stream =>
+            {
+                using var text = new StreamWriter(stream, new System.Text.UTF8Encoding(false), 1 << 16, true);
+                ConversionReport.Write(text, files, outputs, elapsed);
+                text.Write('\n');
+            }, force);
+            var htmlProblem = htmlReportPath != null ? PreviewOutput.WriteHtml(manifest, root, htmlReportPath, files, outputs, force, jobs ?? ParallelWork.DefaultJobs) : null;
             var manifestProblem = manifest.Save();
             if (reportProblem != null) error.WriteLine(reportProblem);
             if (htmlProblem != null) error.WriteLine(htmlProblem);

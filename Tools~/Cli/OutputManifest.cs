@@ -115,6 +115,65 @@ namespace MaterialConverter.Cli
         }
 
         /// <summary>
+        /// <see cref="Write(string, byte[], bool, string, string)"/> for an output too large to hold as bytes (report.json of a
+        /// large run): <paramref name="write"/> streams it into a temporary file beside the target, which then replaces the
+        /// target under the same rules, or is dropped when the target already holds the same bytes or may not be replaced.
+        /// </summary>
+        public Diagnostic? Write(string relative, Action<Stream> write, bool force)
+        {
+            var target = Path.GetFullPath(Path.Combine(m_Root, relative));
+            if (!target.StartsWith(Path.GetFullPath(m_Root) + Path.DirectorySeparatorChar, StringComparison.Ordinal))
+                return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(relative), "the output path leaves the output folder", "not written");
+            var temporary = Path.Combine(Path.GetDirectoryName(target)!, "." + Path.GetFileName(target) + "." + Guid.NewGuid().ToString("N") + ".tmp");
+            try
+            {
+                Directory.CreateDirectory(Path.GetDirectoryName(target)!);
+                using (var file = new FileStream(temporary, FileMode.CreateNew, FileAccess.ReadWrite, FileShare.None))
+                {
+                    write(file);
+                    file.Flush(true);
+                }
+                string hash;
+                using (var file = File.OpenRead(temporary)) hash = ContentHash.Of(file);
+                WriteAction action;
+                lock (m_Manifest)
+                {
+                    var current = File.Exists(target) ? HashOf(target) : null;
+                    action = m_Manifest.Classify(relative, current, hash);
+                    m_Written.Add(relative);
+                }
+                if (!force && (action == WriteAction.SkipEdited || action == WriteAction.SkipForeign))
+                    return new Diagnostic(Severity.Error, ConversionCodes.OutputExists, new SourceLocation(target),
+                        action == WriteAction.SkipEdited ? "the file was edited since matconv wrote it" : "the file exists and matconv did not write it",
+                        "left it unchanged; pass --force to overwrite");
+                if (action != WriteAction.Unchanged) File.Move(temporary, target, true);
+                var entry = new ManifestEntry
+                {
+                    Path = relative,
+                    Kind = KindOf(relative),
+                    Hash = hash,
+                    WrittenUtc = DateTime.UtcNow.ToString("o", System.Globalization.CultureInfo.InvariantCulture),
+                };
+                lock (m_Manifest) m_Manifest.Record(entry);
+                return null;
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(target), "could not write: " + e.Message, "any previous file is unchanged");
+            }
+            finally
+            {
+                if (File.Exists(temporary)) File.Delete(temporary);
+            }
+        }
+
+        private static string HashOf(string path)
+        {
+            using var file = File.OpenRead(path);
+            return ContentHash.Of(file);
+        }
+
+        /// <summary>
         /// Deletes the files below <paramref name="folder"/> (relative, forward slashes) that matconv wrote on an earlier run
         /// and not on this one (a report's old swatches and pages), when they are unchanged since; others are left alone.
         /// </summary>

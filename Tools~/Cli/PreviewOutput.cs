@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using System.IO;
+using System.Linq;
 using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.Options;
 using MaterialConverter.Pipeline;
@@ -58,19 +59,24 @@ namespace MaterialConverter.Cli
             if (key != null) m_Cache!.Put(key, preview, recorder!.Paths);
         }
 
-        /// <summary>Writes the HTML report's pages at <paramref name="path"/> (relative to the output folder, or absolute inside it); returns why not, or null.</summary>
+        /// <summary>
+        /// Writes the HTML report's pages at <paramref name="path"/> (relative to the output folder, or absolute inside it),
+        /// <paramref name="jobs"/> pages at a time, and removes the pages and swatches of an earlier run this one no longer
+        /// has; returns why not, or null.
+        /// </summary>
         public static Diagnostic? WriteHtml(OutputManifest manifest, string root, string path, IReadOnlyList<FileResult> files,
-            IReadOnlyDictionary<MaterialResult, string> outputs, bool force)
+            IReadOnlyDictionary<MaterialResult, string> outputs, bool force, int jobs)
         {
             var relative = ReportPath(root, path);
             if (relative == null)
                 return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(path),
                     "the HTML report must be written inside the output folder", "not written; give a name such as report.html");
-            Diagnostic? first = null;
-            foreach (var page in HtmlReport.Pages(files, outputs, relative))
-                first ??= manifest.Write(page.Key, System.Text.Encoding.UTF8.GetBytes(page.Value), force);
+            var pages = new List<KeyValuePair<string, System.Func<string>>>(HtmlReport.Pages(files, outputs, relative));
+            var problems = new Diagnostic?[pages.Count];
+            ParallelWork.ForEach(Enumerable.Range(0, pages.Count).ToList(), jobs,
+                i => problems[i] = manifest.Write(pages[i].Key, System.Text.Encoding.UTF8.GetBytes(pages[i].Value()), force));
             manifest.RemoveStale(HtmlReport.FilesFolder(relative));
-            return first;
+            return problems.FirstOrDefault(p => p != null);
         }
 
         /// <summary>The report's path relative to the output folder (forward slashes), or null when it would leave it.</summary>

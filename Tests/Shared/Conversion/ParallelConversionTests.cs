@@ -1,0 +1,71 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using MaterialConverter.Model.Diagnostics;
+using MaterialConverter.Model.Options;
+using MaterialConverter.Pipeline;
+using NUnit.Framework;
+
+namespace MaterialConverter.Tests.Conversion
+{
+    /// <summary>The runner's parallel path and report.json written in pieces, against the one-thread path and the whole report.</summary>
+    [TestFixture]
+    public class ParallelConversionTests
+    {
+        private static InMemoryFileSystem Library(int files)
+        {
+            var fileSystem = new InMemoryFileSystem();
+            for (var f = 0; f < files; f++)
+            {
+                var mtl = "";
+                for (var m = 0; m < 5; m++)
+                    mtl += "newmtl m" + m + "\nKd 0." + (f % 9 + 1) + " 0.2 0.3\nNs " + (f * 10 + m) + "\nmap_Kd tex" + m + ".png\n" + (m == 2 ? "d 0.5\nbogus 1 2\n" : "");
+                fileSystem.AddFile("/lib/f" + f + "/model.mtl", mtl).AddFile("/lib/f" + f + "/model.obj", "mtllib model.mtl\nusemtl m1\nf 1 2 3\n");
+                if (f % 2 == 0) fileSystem.AddFile("/lib/f" + f + "/tex1.png", new byte[] { 0x89, 0x50, 0x4E, 0x47 });
+            }
+            return fileSystem;
+        }
+
+        private static List<FileResult> Convert(int jobs, int files, out List<string> visited)
+        {
+            var runner = new ConversionRunner(new ConversionOptions(), Library(files));
+            var plan = runner.Plan(new[] { "/lib" }, new DiagnosticBag());
+            var seen = new System.Collections.Concurrent.ConcurrentBag<string>();
+            var results = runner.ConvertAll(plan, jobs, (file, material) => seen.Add(file.DisplayPath + "#" + material.Source.Name)).ToList();
+            visited = seen.OrderBy(s => s, StringComparer.Ordinal).ToList();
+            return results;
+        }
+
+        private static string Text(List<FileResult> files)
+        {
+            var report = ConversionReport.ToText(ConversionReport.Build(files, new Dictionary<MaterialResult, string>(), TimeSpan.Zero));
+            // Timings differ from run to run; everything else must not.
+            return System.Text.RegularExpressions.Regex.Replace(report, "\"(\\w*Ms|ms)\": [0-9.E+-]+", "\"$1\": 0");
+        }
+
+        [Test]
+        public void GivenManyFiles_WhenConvertedOnOneThreadAndOnFour_ThenTheResultsAndTheirOrderAreTheSame()
+        {
+            var one = Convert(1, 23, out var visitedOne);
+            var four = Convert(4, 23, out var visitedFour);
+            Assert.That(four.Select(f => f.DisplayPath), Is.EqualTo(one.Select(f => f.DisplayPath)));
+            Assert.That(one.Select(f => f.DisplayPath).Take(3), Is.EqualTo(new[] { "f0/model.obj", "f1/model.obj", "f10/model.obj" }));
+            Assert.That(Text(four), Is.EqualTo(Text(one)));
+            Assert.That(visitedOne, Has.Count.EqualTo(23 * 5), "every material given to the per-material step once");
+            Assert.That(visitedFour, Is.EqualTo(visitedOne));
+        }
+
+        [Test]
+        public void GivenAReport_WhenWrittenInPieces_ThenItIsTheSameTextAsTheWholeReport()
+        {
+            var files = Convert(2, 7, out _);
+            var outputs = new Dictionary<MaterialResult, string> { [files[1].Materials[2]] = "f1/m2.ocs" };
+            var total = TimeSpan.FromMilliseconds(1234.5);
+            var whole = ConversionReport.ToText(ConversionReport.Build(files, outputs, total));
+            var pieces = new StringWriter();
+            ConversionReport.Write(pieces, files, outputs, total);
+            Assert.That(pieces.ToString(), Is.EqualTo(whole));
+        }
+    }
+}
