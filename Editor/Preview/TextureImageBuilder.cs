@@ -42,31 +42,43 @@ namespace MaterialConverter.Preview
             if (m_Row >= m_Height) throw new InvalidOperationException("The image has only " + m_Height + " rows.");
             var y = m_Row++ / Factor;
             if (y >= Height) return;
-            for (var x = 0; x < Width; x++)
-            {
-                var start = offset + x * Factor * 4;
-                uint r = 0, g = 0, b = 0, a = 0;
-                for (var i = 0; i < Factor; i++)
+            var sums = m_Sums;
+            if (Factor == 1)
+                for (var i = 0; i < sums.Length; i++) sums[i] = rgba[offset + i];
+            else
+                for (var x = 0; x < Width; x++)
                 {
-                    var p = start + i * 4;
-                    r += rgba[p];
-                    g += rgba[p + 1];
-                    b += rgba[p + 2];
-                    a += rgba[p + 3];
+                    var p = offset + x * Factor * 4;
+                    uint r = 0, g = 0, b = 0, a = 0;
+                    for (var end = p + Factor * 4; p < end; p += 4)
+                    {
+                        r += rgba[p];
+                        g += rgba[p + 1];
+                        b += rgba[p + 2];
+                        a += rgba[p + 3];
+                    }
+                    sums[x * 4] += r;
+                    sums[x * 4 + 1] += g;
+                    sums[x * 4 + 2] += b;
+                    sums[x * 4 + 3] += a;
                 }
-                m_Sums[x * 4] += r;
-                m_Sums[x * 4 + 1] += g;
-                m_Sums[x * 4 + 2] += b;
-                m_Sums[x * 4 + 3] += a;
-            }
             if (m_Row % Factor != 0) return;
-            var count = (uint)(Factor * Factor);
+            // Factor is a power of two, so the block's pixel count is too: the mean, rounded, is a shift.
+            var shift = 2 * Log2(Factor);
+            var half = (1u << shift) >> 1;
             var row = y * Width * 4;
-            for (var i = 0; i < m_Sums.Length; i++)
+            for (var i = 0; i < sums.Length; i++)
             {
-                m_Reduced[row + i] = (byte)((m_Sums[i] + count / 2) / count);
-                m_Sums[i] = 0;
+                m_Reduced[row + i] = (byte)((sums[i] + half) >> shift);
+                sums[i] = 0;
             }
+        }
+
+        private static int Log2(int powerOfTwo)
+        {
+            var log = 0;
+            while ((1 << log) < powerOfTwo) log++;
+            return log;
         }
 
         /// <summary>The reduced image; every row must have been added.</summary>

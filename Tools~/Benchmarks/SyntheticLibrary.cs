@@ -72,29 +72,41 @@ namespace MaterialConverter.Benchmarks
 
         private static string N(double v) => v.ToString("0.###", CultureInfo.InvariantCulture);
 
-        /// <summary>A 512 x 512 RGB image, different for every index: tiles, rings and a hashed grain, so it compresses like a photo-ish map.</summary>
+        /// <summary>
+        /// A 512 x 512 RGB image, different for every index: tiles, rings, a gradient and a fine grain, stored as an image
+        /// editor stores a painted map (every row Paeth-filtered, zlib at its default level), about 0.4 MB.
+        /// </summary>
         private static byte[] Png(int index)
         {
-            var raw = new byte[(TextureSize * 3 + 1) * TextureSize];
+            const int stride = TextureSize * 3;
+            var pixels = new byte[stride * TextureSize];
             var tile = 8 + index % 56;
             for (var y = 0; y < TextureSize; y++)
+            for (var x = 0; x < TextureSize; x++)
             {
-                var row = y * (TextureSize * 3 + 1);
-                raw[row] = 0; // filter: none
-                for (var x = 0; x < TextureSize; x++)
+                var hash = (uint)(x * 73856093 ^ y * 19349663 ^ index * 83492791);
+                hash ^= hash >> 13;
+                hash *= 0x5bd1e995;
+                var grain = (int)(hash >> 29);
+                var checker = ((x / tile + y / tile) & 1) * 90;
+                var dx = x - 256;
+                var dy = y - 256;
+                var ring = (int)(Math.Sqrt(dx * dx + dy * dy) * (1 + index % 7)) & 63;
+                var o = y * stride + x * 3;
+                pixels[o] = (byte)(40 + checker + grain + (index * 37) % 60);
+                pixels[o + 1] = (byte)(60 + ring * 2 + grain);
+                pixels[o + 2] = (byte)(30 + (x + index * 11) % 128 + grain);
+            }
+            var raw = new byte[(stride + 1) * TextureSize];
+            for (var y = 0; y < TextureSize; y++)
+            {
+                var row = y * (stride + 1);
+                raw[row] = 4;
+                for (var i = 0; i < stride; i++)
                 {
-                    var hash = (uint)(x * 73856093 ^ y * 19349663 ^ index * 83492791);
-                    hash ^= hash >> 13;
-                    hash *= 0x5bd1e995;
-                    var grain = (int)(hash >> 29);
-                    var checker = ((x / tile + y / tile) & 1) * 90;
-                    var dx = x - 256;
-                    var dy = y - 256;
-                    var ring = (int)(Math.Sqrt(dx * dx + dy * dy) * (1 + index % 7)) & 63;
-                    var o = row + 1 + x * 3;
-                    raw[o] = (byte)(40 + checker + grain + (index * 37) % 60);
-                    raw[o + 1] = (byte)(60 + ring * 2 + grain);
-                    raw[o + 2] = (byte)(30 + (x + index * 11) % 128 + grain);
+                    int a = i >= 3 ? pixels[y * stride + i - 3] : 0, b = y > 0 ? pixels[(y - 1) * stride + i] : 0, c = i >= 3 && y > 0 ? pixels[(y - 1) * stride + i - 3] : 0;
+                    int p = a + b - c, pa = Math.Abs(p - a), pb = Math.Abs(p - b), pc = Math.Abs(p - c);
+                    raw[row + 1 + i] = (byte)(pixels[y * stride + i] - (pa <= pb && pa <= pc ? a : pb <= pc ? b : c));
                 }
             }
             using (var png = new MemoryStream())
@@ -108,7 +120,7 @@ namespace MaterialConverter.Benchmarks
                 Chunk(png, "IHDR", header);
                 using (var compressed = new MemoryStream())
                 {
-                    using (var zlib = new ZLibStream(compressed, CompressionLevel.Fastest, true)) zlib.Write(raw);
+                    using (var zlib = new ZLibStream(compressed, CompressionLevel.Optimal, true)) zlib.Write(raw);
                     Chunk(png, "IDAT", compressed.ToArray());
                 }
                 Chunk(png, "IEND", Array.Empty<byte>());

@@ -2,6 +2,7 @@ using System;
 using System.Buffers.Binary;
 using System.IO;
 using System.IO.Compression;
+using System.Runtime.Intrinsics;
 using MaterialConverter.Preview;
 
 namespace MaterialConverter.Cli
@@ -106,34 +107,88 @@ namespace MaterialConverter.Cli
             return builder.Build();
         }
 
-        /// <summary>Undoes one scanline's filter in place (PNG specification, section 7.3 / 9), against the unfiltered line above.</summary>
+        /// <summary>
+        /// Undoes one scanline's filter in place (PNG specification, section 7.3 / 9), against the unfiltered line above. The
+        /// first pixel has no left neighbour (a = c = 0), so Average and Paeth reduce to the line above there, and the loops
+        /// after it need no test.
+        /// </summary>
         private static void Unfilter(int filter, byte[] line, byte[] above, int bpp)
         {
+            var n = line.Length;
             switch (filter)
             {
                 case 0:
                     return;
                 case 1:
-                    for (var i = bpp; i < line.Length; i++) line[i] += line[i - bpp];
+                    for (var i = bpp; i < n; i++) line[i] += line[i - bpp];
                     return;
                 case 2:
-                    for (var i = 0; i < line.Length; i++) line[i] += above[i];
+                    for (var i = 0; i < n; i++) line[i] += above[i];
                     return;
                 case 3:
-                    for (var i = 0; i < line.Length; i++) line[i] += (byte)(((i >= bpp ? line[i - bpp] : 0) + above[i]) >> 1);
+                    for (var i = 0; i < bpp && i < n; i++) line[i] += (byte)(above[i] >> 1);
+                    for (var i = bpp; i < n; i++) line[i] += (byte)((line[i - bpp] + above[i]) >> 1);
                     return;
                 case 4:
-                    for (var i = 0; i < line.Length; i++)
-                    {
-                        int a = i >= bpp ? line[i - bpp] : 0, b = above[i], c = i >= bpp ? above[i - bpp] : 0;
-                        int p = a + b - c, pa = Math.Abs(p - a), pb = Math.Abs(p - b), pc = Math.Abs(p - c);
-                        line[i] += (byte)(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
-                    }
+                    for (var i = 0; i < bpp && i < n; i++) line[i] += above[i];
+                    Paeth(line, above, bpp);
                     return;
                 default:
                     throw new InvalidDataException("a row has the unknown filter type " + filter);
             }
         }
+
+        /// <summary>
+        /// The Paeth predictor after the first pixel. Each byte depends on the one a pixel to its left, so a byte at a time the
+        /// chain of a dozen operations per byte is the cost; for RGB and RGBA a whole pixel's channels go through it at once,
+        /// as 16-bit lanes of one vector. Without branches either way: on a photo-like map the choice between a, b and c is
+        /// unpredictable.
+        /// </summary>
+        private static void Paeth(byte[] line, byte[] above, int bpp)
+        {
+            var l = line.AsSpan();
+            ReadOnlySpan<byte> u = above.AsSpan(0, l.Length);
+            var start = bpp;
+            if ((bpp == 3 || bpp == 4) && Vector128.IsHardwareAccelerated && l.Length >= 2 * bpp)
+            {
+                // The last pixel is left to the scalar loop: a 4-byte load of an RGB pixel reads one byte past it.
+                var end = l.Length - bpp;
+                var a = Widen(l, 0);
+                var c = Widen(u, 0);
+                for (var i = bpp; i < end; i += bpp)
+                {
+                    var b = Widen(u, i);
+                    var raw = Widen(l, i);
+                    var pa = Vector128.Abs(b - c);
+                    var pb = Vector128.Abs(a - c);
+                    var pc = Vector128.Abs(a + b - c - c);
+                    var useA = Vector128.LessThanOrEqual(pa, pb) & Vector128.LessThanOrEqual(pa, pc);
+                    var useB = ~useA & Vector128.LessThanOrEqual(pb, pc);
+                    var predicted = Vector128.ConditionalSelect(useA, a, Vector128.ConditionalSelect(useB, b, c));
+                    a = (raw + predicted) & Vector128.Create((short)0xFF);
+                    var bytes = Vector128.Narrow(a, a).AsUInt32().ToScalar();
+                    l[i] = (byte)bytes;
+                    l[i + 1] = (byte)(bytes >> 8);
+                    l[i + 2] = (byte)(bytes >> 16);
+                    if (bpp == 4) l[i + 3] = (byte)(bytes >> 24);
+                    c = b;
+                }
+                start = end;
+            }
+            for (var i = start; i < l.Length; i++)
+            {
+                int a = l[i - bpp], b = u[i], c = u[i - bpp];
+                // |p - a|, |p - b|, |p - c| for p = a + b - c.
+                int pa = Math.Abs(b - c), pb = Math.Abs(a - c), pc = Math.Abs(a + b - c - c);
+                var useA = ((pa - pb - 1) >> 31) & ((pa - pc - 1) >> 31);
+                var useB = ~useA & ((pb - pc - 1) >> 31);
+                l[i] += (byte)((a & useA) | (b & useB) | (c & ~(useA | useB)));
+            }
+        }
+
+        /// <summary>The 4 bytes at <paramref name="i"/> as the low 16-bit lanes of a vector.</summary>
+        private static Vector128<short> Widen(ReadOnlySpan<byte> bytes, int i)
+            => Vector128.WidenLower(Vector128.CreateScalarUnsafe(BinaryPrimitives.ReadUInt32LittleEndian(bytes.Slice(i))).AsByte()).AsInt16();
 
         /// <summary>One unfiltered scanline as 8-bit RGBA; 16-bit samples keep their high byte; tRNS makes its colour transparent.</summary>
         private static void ToRgba(byte[] line, byte[] rgba, int width, int bytesPerSample, int colour, byte[]? palette, byte[]? transparency)
