@@ -36,55 +36,50 @@ namespace MaterialConverter.Pipeline
 
         public static string ToText(JObject report) => report.ToString(Formatting.Indented);
 
-        /// <summary>
-        /// The same text as <c>ToText(Build(...))</c>, written to <paramref name="text"/> one file's entry at a time, so a run of
-        /// 10,000 materials never holds its whole report as objects or as one string.
-        /// </summary>
-        public static void Write(System.IO.TextWriter text, IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs, TimeSpan total)
-        {
-            var json = new JsonTextWriter(text) { Formatting = Formatting.Indented, CloseOutput = false };
-            json.WriteStartObject();
-            json.WritePropertyName("schema");
-            json.WriteValue(SchemaVersion);
-            json.WritePropertyName("tool");
-            json.WriteValue("matconv");
-            json.WritePropertyName("summary");
-            Summary(files, total).WriteTo(json);
-            json.WritePropertyName("files");
-            json.WriteStartArray();
-            foreach (var file in files) FileEntry(file, outputs).WriteTo(json);
-            json.WriteEndArray();
-            json.WriteEndObject();
-            json.Flush();
-        }
-
         private static JObject Summary(IReadOnlyList<FileResult> files, TimeSpan total)
         {
-            var counts = new Dictionary<Severity, int>();
-            var materials = 0;
-            var review = 0;
-            foreach (var file in files)
+            var tally = new Tally();
+            foreach (var file in files) tally.Add(file);
+            return tally.ToJson(total);
+        }
+
+        /// <summary>What the summary counts, file by file.</summary>
+        internal sealed class Tally
+        {
+            private readonly Dictionary<Severity, int> m_Counts = new Dictionary<Severity, int>();
+            private int m_Files, m_Materials, m_Review;
+
+            public void Add(FileResult file)
             {
+                m_Files++;
                 foreach (var material in file.Materials)
                 {
-                    materials++;
-                    if (ReviewRule.AsksForReview(material)) review++;
-                    foreach (var d in material.Diagnostics) counts[d.Severity] = (counts.TryGetValue(d.Severity, out var n) ? n : 0) + d.Count;
+                    m_Materials++;
+                    if (ReviewRule.AsksForReview(material)) m_Review++;
+                    foreach (var d in material.Diagnostics) m_Counts[d.Severity] = (m_Counts.TryGetValue(d.Severity, out var n) ? n : 0) + d.Count;
                 }
-                foreach (var d in file.Diagnostics) counts[d.Severity] = (counts.TryGetValue(d.Severity, out var n) ? n : 0) + d.Count;
+                foreach (var d in file.Diagnostics) m_Counts[d.Severity] = (m_Counts.TryGetValue(d.Severity, out var n) ? n : 0) + d.Count;
             }
-            return new JObject
+
+            public JObject ToJson(TimeSpan total) => new JObject
             {
-                ["files"] = files.Count,
-                ["materials"] = materials,
-                ["info"] = Count(counts, Severity.Info),
-                ["approximated"] = Count(counts, Severity.Approximated),
-                ["lost"] = Count(counts, Severity.Lost),
-                ["errors"] = Count(counts, Severity.Error),
-                ["reviewSuggested"] = review,
+                ["files"] = m_Files,
+                ["materials"] = m_Materials,
+                ["info"] = Count(m_Counts, Severity.Info),
+                ["approximated"] = Count(m_Counts, Severity.Approximated),
+                ["lost"] = Count(m_Counts, Severity.Lost),
+                ["errors"] = Count(m_Counts, Severity.Error),
+                ["reviewSuggested"] = m_Review,
                 ["totalMs"] = Ms(total),
             };
         }
+
+        /// <summary>A file's entry as <see cref="ToText"/> indents it inside the report's "files" array.</summary>
+        internal static string FileEntryText(FileResult file, IReadOnlyDictionary<MaterialResult, string> outputs) => Indented(FileEntry(file, outputs), "    ");
+
+        /// <summary><paramref name="token"/> as indented JSON with every line but the first moved right by <paramref name="indent"/>; strings hold no raw line breaks.</summary>
+        internal static string Indented(JToken token, string indent)
+            => token.ToString(Formatting.Indented).Replace(Environment.NewLine, Environment.NewLine + indent);
 
         private static JObject FileEntry(FileResult file, IReadOnlyDictionary<MaterialResult, string> outputs)
         {

@@ -15,7 +15,7 @@ namespace MaterialConverter.Report
     /// appearance difference, counts of approximated and lost inputs) links to one section per material with its source
     /// properties, SurfaceDescription, Octane graph, both swatches and diagnostics. The same data as report.json, for people.
     /// Up to <see cref="MaterialsPerPage"/> materials it is one page; a larger run puts the sections on pages of that many
-    /// in a folder beside it (<see cref="Pages"/>), so the summary page stays small at 10,000 materials. Swatches a store
+    /// in a folder beside it (<see cref="HtmlReportWriter"/>), so the summary page stays small at 10,000 materials. Swatches a store
     /// wrote as files (<see cref="Swatch.File"/>, relative to that folder) are linked and loaded lazily; others are inline data: PNGs.
     /// </summary>
     public static class HtmlReport
@@ -62,8 +62,9 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
         /// </summary>
         public static string Write(IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs, string title = DefaultTitle, string filesFolder = "")
         {
-            var materials = MaterialsOf(files);
-            return MainPage(files, materials, outputs, title, Prefix(filesFolder), i => "#m" + (i + 1), true);
+            var writer = new HtmlReportWriter(title, filesFolder, null);
+            foreach (var file in files) writer.Add(file, outputs);
+            return writer.Finish();
         }
 
         /// <summary>The folder beside a report page that holds its swatch files and section pages: "report_files" for report.html.</summary>
@@ -75,96 +76,16 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             return name.Substring(0, cut + 1) + stem + "_files";
         }
 
-        /// <summary>
-        /// The report as pages, keyed by their path, each built when its function is called (from any thread; a host that
-        /// builds a few at a time holds only those): first the main page at <paramref name="mainPage"/> ("report.html", or a
-        /// path inside the output folder), then, when the run has more than <see cref="MaterialsPerPage"/> materials, the
-        /// section pages in <see cref="FilesFolder"/> (<c>report_files/part-0001.html</c>, ...). Swatch files are expected in
-        /// that folder too.
-        /// </summary>
-        public static IReadOnlyList<KeyValuePair<string, Func<string>>> Pages(IReadOnlyList<FileResult> files, IReadOnlyDictionary<MaterialResult, string> outputs,
-            string mainPage, string title = DefaultTitle)
-        {
-            var materials = MaterialsOf(files);
-            var single = materials.Count <= MaterialsPerPage;
-            var folder = FilesFolder(System.IO.Path.GetFileName(mainPage.Replace('\\', '/')));
-            var prefix = folder + "/";
-            var pages = new List<KeyValuePair<string, Func<string>>>
-            {
-                new KeyValuePair<string, Func<string>>(mainPage, () => MainPage(files, materials, outputs, title, prefix,
-                    i => single ? "#m" + (i + 1) : prefix + PartName(i / MaterialsPerPage) + "#m" + (i + 1), single)),
-            };
-            if (single) return pages;
-            var parts = (materials.Count + MaterialsPerPage - 1) / MaterialsPerPage;
-            var back = "../" + System.IO.Path.GetFileName(mainPage.Replace('\\', '/'));
-            var where = FilesFolder(mainPage) + "/";
-            for (var part = 0; part < parts; part++)
-            {
-                var index = part;
-                pages.Add(new KeyValuePair<string, Func<string>>(where + PartName(part), () => PartPage(materials, outputs, title, index, parts, back)));
-            }
-            return pages;
-        }
+        internal static string PartName(int part) => "part-" + (part + 1).ToString("0000", System.Globalization.CultureInfo.InvariantCulture) + ".html";
 
-        private static List<KeyValuePair<FileResult, MaterialResult>> MaterialsOf(IReadOnlyList<FileResult> files)
-        {
-            var materials = new List<KeyValuePair<FileResult, MaterialResult>>();
-            foreach (var file in files)
-            foreach (var material in file.Materials) materials.Add(new KeyValuePair<FileResult, MaterialResult>(file, material));
-            return materials;
-        }
-
-        private static string Prefix(string folder) => folder.Length == 0 || folder.EndsWith("/", StringComparison.Ordinal) ? folder : folder + "/";
-
-        private static string PartName(int part) => "part-" + (part + 1).ToString("0000", System.Globalization.CultureInfo.InvariantCulture) + ".html";
-
-        private static string MainPage(IReadOnlyList<FileResult> files, List<KeyValuePair<FileResult, MaterialResult>> materials,
-            IReadOnlyDictionary<MaterialResult, string> outputs, string title, string swatchPrefix, Func<int, string> link, bool sections)
-        {
-            var html = new StringBuilder(64 * 1024 + materials.Count * (sections ? 40 * 1024 : 700));
-            Head(html, title);
-            Header(html, title, files, materials);
-            Summary(html, materials, outputs, link);
-            if (sections)
-                for (var i = 0; i < materials.Count; i++) Material(html, i, materials[i].Key, materials[i].Value, outputs, swatchPrefix);
-            FileDiagnostics(html, files);
-            html.Append("</body>\n</html>\n");
-            return html.ToString();
-        }
-
-        /// <summary>One page of sections, beside the main page's swatch folder, with links back to the summary and to its neighbours.</summary>
-        private static string PartPage(List<KeyValuePair<FileResult, MaterialResult>> materials, IReadOnlyDictionary<MaterialResult, string> outputs,
-            string title, int part, int parts, string summary)
-        {
-            var first = part * MaterialsPerPage;
-            var last = Math.Min(materials.Count, first + MaterialsPerPage);
-            var html = new StringBuilder(64 * 1024 + (last - first) * 40 * 1024);
-            Head(html, title + " \u2014 materials " + (first + 1) + "\u2013" + last);
-            html.Append("<header>\n<h1>").Append(HtmlText.Escape(title)).Append("</h1>\n<p class=\"meta\">Materials ").Append(first + 1).Append("\u2013").Append(last)
-                .Append(" of ").Append(materials.Count).Append(" \u00B7 <a href=\"").Append(HtmlText.Escape(summary)).Append("#summary\">summary</a>");
-            if (part > 0) html.Append(" \u00B7 <a href=\"").Append(PartName(part - 1)).Append("\">previous</a>");
-            if (part + 1 < parts) html.Append(" \u00B7 <a href=\"").Append(PartName(part + 1)).Append("\">next</a>");
-            html.Append("</p>\n</header>\n");
-            for (var i = first; i < last; i++) Material(html, i, materials[i].Key, materials[i].Value, outputs, "");
-            html.Append("</body>\n</html>\n");
-            return html.ToString();
-        }
-
-        private static void Head(StringBuilder html, string title)
+        internal static void Head(StringBuilder html, string title)
             => html.Append("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>")
                 .Append(HtmlText.Escape(title)).Append("</title>\n<style>").Append(k_Style).Append("</style>\n</head>\n<body>\n");
 
-        private static void Header(StringBuilder html, string title, IReadOnlyList<FileResult> files, List<KeyValuePair<FileResult, MaterialResult>> materials)
+        internal static void Header(StringBuilder html, string title, int materials, int files, int review, double? threshold)
         {
-            var review = 0;
-            double? threshold = null;
-            foreach (var m in materials)
-            {
-                if (ReviewRule.AsksForReview(m.Value)) review++;
-                if (m.Value.Preview != null) threshold = m.Value.Preview.Threshold;
-            }
-            html.Append("<header>\n<h1>").Append(HtmlText.Escape(title)).Append("</h1>\n<p class=\"meta\">").Append(materials.Count).Append(" material(s) from ")
-                .Append(files.Count).Append(" file(s)");
+            html.Append("<header>\n<h1>").Append(HtmlText.Escape(title)).Append("</h1>\n<p class=\"meta\">").Append(materials).Append(" material(s) from ")
+                .Append(files).Append(" file(s)");
             html.Append(" \u00B7 <span id=\"review-count\">").Append(review).Append("</span> flagged \u201Creview suggested\u201D (a judgement call to confirm")
                 .Append(threshold.HasValue ? ", or mean \u0394E00 above " + HtmlText.Number(threshold.Value, "0.#") : "").Append(')');
             html.Append("</p>\n<p class=\"approx\">").Append(HtmlText.Escape(Swatch.Caption))
@@ -172,34 +93,36 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
                 .Append("\u0394E00 is the CIEDE2000 colour difference between the two over the sphere (about 1 is just noticeable).</p>\n</header>\n");
         }
 
-        private static void Summary(StringBuilder html, List<KeyValuePair<FileResult, MaterialResult>> materials, IReadOnlyDictionary<MaterialResult, string> outputs,
-            Func<int, string> link)
-        {
-            html.Append("<section id=\"summary\">\n<h2>Summary</h2>\n<table class=\"summary\">\n<thead><tr><th>Material</th><th>File</th><th>Status</th><th>Flags</th>")
+        internal static void SummaryStart(StringBuilder html)
+            => html.Append("<section id=\"summary\">\n<h2>Summary</h2>\n<table class=\"summary\">\n<thead><tr><th>Material</th><th>File</th><th>Status</th><th>Flags</th>")
                 .Append("<th>Look</th><th class=\"num\">\u0394E00 mean</th><th class=\"num\">\u0394E00 p95</th><th class=\"num\">Approximated</th><th class=\"num\">Lost</th></tr></thead>\n<tbody>\n");
-            for (var i = 0; i < materials.Count; i++)
-            {
-                var file = materials[i].Key;
-                var m = materials[i].Value;
-                var preview = m.Preview;
-                html.Append("<tr data-material=\"").Append(HtmlText.Escape(m.Source.Name)).Append("\"><td><a href=\"").Append(link(i)).Append("\">")
-                    .Append(HtmlText.Escape(m.Source.Name)).Append("</a></td><td class=\"mono\">").Append(HtmlText.Escape(file.DisplayPath))
-                    .Append("</td><td>").Append(Status(m)).Append("</td><td>").Append(Flags(m, outputs)).Append("</td><td>");
-                if (preview?.Source != null) Chip(html, preview.Source, "source");
-                if (preview != null) Chip(html, preview.Converted, "converted");
-                html.Append("</td><td class=\"num\">").Append(preview?.Difference != null ? HtmlText.Number(preview.Difference.Mean, "0.0") : "\u2013")
-                    .Append("</td><td class=\"num\">").Append(preview?.Difference != null ? HtmlText.Number(preview.Difference.P95, "0.0") : "\u2013")
-                    .Append("</td><td class=\"num\">").Append(m.Diagnostics.CountOf(Severity.Approximated))
-                    .Append("</td><td class=\"num\">").Append(m.Diagnostics.CountOf(Severity.Lost)).Append("</td></tr>\n");
-            }
-            html.Append("</tbody>\n</table>\n</section>\n");
+
+        internal static void SummaryEnd(StringBuilder html) => html.Append("</tbody>\n</table>\n</section>\n");
+
+        /// <summary>A summary row after its link: the name's cell closed, then file, status, flags, look and counts.</summary>
+        internal static string RowAfterLink(FileResult file, MaterialResult m, string? output)
+        {
+            var html = new StringBuilder(512);
+            var preview = m.Preview;
+            html.Append(HtmlText.Escape(m.Source.Name)).Append("</a></td><td class=\"mono\">").Append(HtmlText.Escape(file.DisplayPath))
+                .Append("</td><td>").Append(Status(m)).Append("</td><td>").Append(Flags(m, output != null)).Append("</td><td>");
+            if (preview?.Source != null) Chip(html, preview.Source, "source");
+            if (preview != null) Chip(html, preview.Converted, "converted");
+            html.Append("</td><td class=\"num\">").Append(preview?.Difference != null ? HtmlText.Number(preview.Difference.Mean, "0.0") : "\u2013")
+                .Append("</td><td class=\"num\">").Append(preview?.Difference != null ? HtmlText.Number(preview.Difference.P95, "0.0") : "\u2013")
+                .Append("</td><td class=\"num\">").Append(m.Diagnostics.CountOf(Severity.Approximated))
+                .Append("</td><td class=\"num\">").Append(m.Diagnostics.CountOf(Severity.Lost)).Append("</td></tr>\n");
+            return html.ToString();
         }
 
-        private static void Material(StringBuilder html, int index, FileResult file, MaterialResult m, IReadOnlyDictionary<MaterialResult, string> outputs, string swatchPrefix)
+        /// <summary>A summary row's opening up to its link target.</summary>
+        internal static void RowStart(StringBuilder html, string name) => html.Append("<tr data-material=\"").Append(HtmlText.Escape(name)).Append("\"><td><a href=\"");
+
+        internal static void Material(StringBuilder html, int index, FileResult file, MaterialResult m, string? output, string swatchPrefix)
         {
             var preview = m.Preview;
             html.Append("<section class=\"material\" id=\"m").Append(index + 1).Append("\" data-material=\"").Append(HtmlText.Escape(m.Source.Name)).Append("\">\n<h2>")
-                .Append(HtmlText.Escape(m.Source.Name)).Append(' ').Append(Status(m)).Append(' ').Append(Flags(m, outputs)).Append("</h2>\n<div class=\"headline\">\n");
+                .Append(HtmlText.Escape(m.Source.Name)).Append(' ').Append(Status(m)).Append(' ').Append(Flags(m, output != null)).Append("</h2>\n<div class=\"headline\">\n");
             if (preview != null)
             {
                 html.Append("<div class=\"preview\"><div class=\"swatches\">");
@@ -237,7 +160,7 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
                 foreach (var reason in reasons) html.Append("<li>").Append(HtmlText.Escape(Shorten(reason, folder))).Append("</li>");
                 html.Append("</ul></dd>");
             }
-            html.Append("<dt>Output</dt><dd class=\"mono\">").Append(outputs.TryGetValue(m, out var output) ? HtmlText.Escape(output) : "not written").Append("</dd></dl>\n</div>\n");
+            html.Append("<dt>Output</dt><dd class=\"mono\">").Append(output != null ? HtmlText.Escape(output) : "not written").Append("</dd></dl>\n</div>\n");
 
             SourceProperties(html, m, folder);
             Surface(html, m, folder);
@@ -329,17 +252,15 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             html.Append(any ? "</tbody></table>\n" : "<p class=\"meta\">None.</p>\n");
         }
 
-        private static void FileDiagnostics(StringBuilder html, IReadOnlyList<FileResult> files)
+        /// <summary>The diagnostics of the files that have some, by path.</summary>
+        internal static void FileDiagnostics(StringBuilder html, IReadOnlyList<KeyValuePair<string, DiagnosticBag>> files)
         {
-            var any = false;
-            foreach (var f in files) any |= f.Diagnostics.Count > 0;
-            if (!any) return;
+            if (files.Count == 0) return;
             html.Append("<section class=\"material\" id=\"files\">\n<h2>File diagnostics</h2>\n");
             foreach (var f in files)
             {
-                if (f.Diagnostics.Count == 0) continue;
-                html.Append("<h3 class=\"mono\">").Append(HtmlText.Escape(f.Path)).Append("</h3>\n");
-                DiagnosticsTable(html, f.Diagnostics, FolderOf(f.Path));
+                html.Append("<h3 class=\"mono\">").Append(HtmlText.Escape(f.Key)).Append("</h3>\n");
+                DiagnosticsTable(html, f.Value, FolderOf(f.Key));
             }
             html.Append("</section>\n");
         }
@@ -370,13 +291,13 @@ details>summary{cursor:pointer;color:var(--muted);font-size:12px;text-transform:
             return "<span class=\"status " + status + "\">" + status + "</span>";
         }
 
-        private static string Flags(MaterialResult m, IReadOnlyDictionary<MaterialResult, string> outputs)
+        private static string Flags(MaterialResult m, bool written)
         {
             var flags = new StringBuilder();
             if (ReviewRule.AsksForReview(m))
                 flags.Append("<span class=\"flag review\" title=\"").Append(HtmlText.Escape(string.Join("\n", ReviewRule.Reasons(m)))).Append("\">review suggested</span>");
             if (m.IsUsed == false) flags.Append("<span class=\"flag\">unused</span>");
-            if (!outputs.ContainsKey(m)) flags.Append("<span class=\"flag\">not written</span>");
+            if (!written) flags.Append("<span class=\"flag\">not written</span>");
             if (m.Preview != null && (m.Preview.Converted.HasPlaceholder || m.Preview.Source?.HasPlaceholder == true)) flags.Append("<span class=\"flag\">placeholder texture</span>");
             return flags.ToString();
         }

@@ -80,8 +80,9 @@ namespace MaterialConverter.Benchmarks
             }
             var outputs = file.Materials.ToDictionary(m => m, m => "bench/" + m.Source.Name + ".ocs");
             var length = 0;
-            foreach (var page in HtmlReport.Pages(new List<FileResult> { file }, outputs, "report.html")) length += page.Value().Length;
-            return length;
+            var report = new HtmlReportWriter(HtmlReport.DefaultTitle, "report_files", (name, page) => length += page.Length);
+            report.Add(file, outputs);
+            return length + report.Finish().Length;
         }
     }
 }

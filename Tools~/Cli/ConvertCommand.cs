@@ -132,8 +132,9 @@ namespace MaterialConverter.Cli
                 return UsageOrIoError;
             }
 
-            var reportRelative = htmlReportPath != null ? PreviewOutput.ReportPath(root, htmlReportPath) : null;
-            var swatches = reportRelative != null ? new SwatchFiles(manifest, HtmlReport.FilesFolder(reportRelative), force) : null;
+            Diagnostic? htmlProblem = null;
+            var html = htmlReportPath != null ? HtmlReportOutput.Create(manifest, root, htmlReportPath, force, out htmlProblem) : null;
+            var swatches = html?.Swatches;
             PreviewOutput? previews = null;
             if (preview || htmlReportPath != null)
             {
@@ -141,66 +142,90 @@ namespace MaterialConverter.Cli
                 var cacheRoot = string.IsNullOrEmpty(cacheFolder) ? Path.Combine(root, PreviewCache.DefaultFolder) : Path.GetFullPath(cacheFolder!);
                 previews = new PreviewOutput(settings, swatches, noCache ? null : new PreviewCache(cacheRoot, options, settings));
             }
-            var progress = new ProgressLine(error, plan.Count);
-            var files = new List<FileResult>();
-            var outputs = new Dictionary<MaterialResult, string>();
-            var folders = new OutputNames();
-            var outputErrors = 0;
-            var i = 0;
-            foreach (var file in runner.ConvertAll(plan, jobs ?? ParallelWork.DefaultJobs, previews != null ? previews.Preview : null))
+            // Each file is written, reported and let go as it arrives, so memory does not grow with the library.
+            var entries = Path.Combine(root, "." + ReportFileName + "." + Guid.NewGuid().ToString("N") + ".tmp");
+            try
             {
-                progress.Show(i++, file.Path);
-                files.Add(file);
-                var folder = folders.Claim(Path.GetFileNameWithoutExtension(file.Path), "");
-                var names = new OutputNames();
-                foreach (var material in file.Materials)
+                using var entryText = new StreamWriter(entries, false, new System.Text.UTF8Encoding(false), 1 << 16);
+                var report = new ConversionReportWriter(entryText);
+                var summary = new ConsoleSummary(quiet);
+                var progress = new ProgressLine(error, plan.Count);
+                var folders = new OutputNames();
+                var outputErrors = 0;
+                var fileErrors = false;
+                var i = 0;
+                foreach (var file in runner.ConvertAll(plan, jobs ?? ParallelWork.DefaultJobs, previews != null ? previews.Preview : null))
                 {
-                    var fileName = names.Claim(material.Source.Name, ".ocs");
-                    var relative = folder + "/" + fileName;
-                    if (fileName != material.Source.Name + ".ocs")
-                        material.Diagnostics.Add(Severity.Info, ConversionCodes.OutputRenamed, material.Source.Location,
-                            "the material name '" + material.Source.Name + "' " + (OutputNames.Safe(material.Source.Name) == material.Source.Name ? "is taken by another material of this file" : "cannot be a file name as it is"),
-                            "wrote " + relative);
-                    if (material.Diagnostics.HasErrors && material.Diagnostics.Any(d => d.Code.StartsWith("OCS", StringComparison.Ordinal)))
-                    {
-                        outputErrors++;
-                        continue;
-                    }
-                    var written = OcsWriter.Write(material.Build.Document, new OcsWriterOptions { SkipValidation = true });
-                    if (written.Bytes == null) { outputErrors++; continue; }
-                    var problem = manifest.Write(relative, written.Bytes, force, file.Path, material.Source.Name);
-                    if (problem != null)
-                    {
-                        material.Diagnostics.Add(problem);
-                        outputErrors++;
-                        continue;
-                    }
-                    outputs[material] = relative;
+                    progress.Show(i++, file.Path);
+                    var outputs = new Dictionary<MaterialResult, string>();
+                    outputErrors += WriteGraphs(file, folders, manifest, force, outputs);
+                    report.Add(file, outputs);
+                    html?.Add(file, outputs);
+                    summary.Add(file, outputs);
+                    fileErrors |= file.Diagnostics.HasErrors || file.Materials.Any(m => m.Diagnostics.HasErrors);
                 }
+                progress.Done();
+                entryText.Flush();
+
+                var elapsed = clock.Elapsed;
+                var reportProblem = manifest.Write(ReportFileName, stream =>
+                {
+                    using var text = new StreamWriter(stream, new System.Text.UTF8Encoding(false), 1 << 16, true);
+                    using var stored = new StreamReader(new FileStream(entries, FileMode.Open, FileAccess.Read, FileShare.ReadWrite), new System.Text.UTF8Encoding(false));
+                    report.Finish(text, elapsed, stored);
+                    text.Write('\n');
+                }, force);
+                htmlProblem ??= html?.Finish();
+                var manifestProblem = manifest.Save();
+                if (reportProblem != null) error.WriteLine(reportProblem);
+                if (htmlProblem != null) error.WriteLine(htmlProblem);
+                var swatchProblems = swatches?.Problems ?? new List<Diagnostic>();
+                foreach (var problem in swatchProblems) error.WriteLine(problem);
+                if (manifestProblem != null) error.WriteLine(manifestProblem);
+
+                summary.Write(root, output);
+                if (!quiet && previews?.Cache is PreviewCache used)
+                    output.WriteLine("Previews: " + used.Misses + " drawn, " + used.Hits + " from the cache in " + used.Folder + ".");
+                var anyErrors = runDiagnostics.HasErrors || outputErrors > 0 || reportProblem != null || htmlProblem != null || swatchProblems.Count > 0 || fileErrors;
+                return manifestProblem != null ? UsageOrIoError : anyErrors ? HasErrors : Converted;
             }
-            progress.Done();
-
-            var elapsed = clock.Elapsed;
-            var reportProblem = manifest.Write(ReportFileName, stream =>
+            finally
             {
-                using var text = new StreamWriter(stream, new System.Text.UTF8Encoding(false), 1 << 16, true);
-                ConversionReport.Write(text, files, outputs, elapsed);
-                text.Write('\n');
-            }, force);
-            var htmlProblem = htmlReportPath != null ? PreviewOutput.WriteHtml(manifest, root, htmlReportPath, files, outputs, force, jobs ?? ParallelWork.DefaultJobs) : null;
-            var manifestProblem = manifest.Save();
-            if (reportProblem != null) error.WriteLine(reportProblem);
-            if (htmlProblem != null) error.WriteLine(htmlProblem);
-            var swatchProblems = swatches?.Problems ?? new List<Diagnostic>();
-            foreach (var problem in swatchProblems) error.WriteLine(problem);
-            if (manifestProblem != null) error.WriteLine(manifestProblem);
+                if (File.Exists(entries)) File.Delete(entries);
+            }
+        }
 
-            ConsoleSummary.Write(files, outputs, root, quiet, output);
-            if (!quiet && previews?.Cache is PreviewCache used)
-                output.WriteLine("Previews: " + used.Misses + " drawn, " + used.Hits + " from the cache in " + used.Folder + ".");
-            var anyErrors = runDiagnostics.HasErrors || outputErrors > 0 || reportProblem != null || htmlProblem != null || swatchProblems.Count > 0
-                || files.Any(f => f.Diagnostics.HasErrors || f.Materials.Any(m => m.Diagnostics.HasErrors));
-            return manifestProblem != null ? UsageOrIoError : anyErrors ? HasErrors : Converted;
+        /// <summary>Writes one .ocs per material of <paramref name="file"/> into its folder, recording each in <paramref name="outputs"/>; returns how many failed.</summary>
+        private static int WriteGraphs(FileResult file, OutputNames folders, OutputManifest manifest, bool force, Dictionary<MaterialResult, string> outputs)
+        {
+            var outputErrors = 0;
+            var folder = folders.Claim(Path.GetFileNameWithoutExtension(file.Path), "");
+            var names = new OutputNames();
+            foreach (var material in file.Materials)
+            {
+                var fileName = names.Claim(material.Source.Name, ".ocs");
+                var relative = folder + "/" + fileName;
+                if (fileName != material.Source.Name + ".ocs")
+                    material.Diagnostics.Add(Severity.Info, ConversionCodes.OutputRenamed, material.Source.Location,
+                        "the material name '" + material.Source.Name + "' " + (OutputNames.Safe(material.Source.Name) == material.Source.Name ? "is taken by another material of this file" : "cannot be a file name as it is"),
+                        "wrote " + relative);
+                if (material.Diagnostics.HasErrors && material.Diagnostics.Any(d => d.Code.StartsWith("OCS", StringComparison.Ordinal)))
+                {
+                    outputErrors++;
+                    continue;
+                }
+                var written = OcsWriter.Write(material.Build.Document, new OcsWriterOptions { SkipValidation = true });
+                if (written.Bytes == null) { outputErrors++; continue; }
+                var problem = manifest.Write(relative, written.Bytes, force, file.Path, material.Source.Name);
+                if (problem != null)
+                {
+                    material.Diagnostics.Add(problem);
+                    outputErrors++;
+                    continue;
+                }
+                outputs[material] = relative;
+            }
+            return outputErrors;
         }
     }
 }

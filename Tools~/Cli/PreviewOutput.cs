@@ -1,11 +1,8 @@
 using System.Collections.Generic;
 using System.IO;
-using System.Linq;
-using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.Options;
 using MaterialConverter.Pipeline;
 using MaterialConverter.Preview;
-using MaterialConverter.Report;
 
 namespace MaterialConverter.Cli
 {
@@ -14,8 +11,7 @@ namespace MaterialConverter.Cli
     /// thread the runner gives it. Images are decoded by <see cref="StbTextureSource"/> once per run, reduced to what a swatch
     /// needs; each swatch goes to the report's swatch folder (and the cache) as PNG the moment it is drawn, and its pixels
     /// are dropped, so a material costs kilobytes however many there are. A material the <see cref="PreviewCache"/> knows
-    /// is not drawn at all. The HTML report is written through the manifest like every other output, so it never replaces
-    /// a file matconv did not write. Thread-safe.
+    /// is not drawn at all. Thread-safe.
     /// </summary>
     public sealed class PreviewOutput
     {
@@ -57,26 +53,6 @@ namespace MaterialConverter.Cli
             var preview = material.AddPreview((ITextureSource?)recorder ?? m_Textures, m_Settings);
             preview.DropPixels(m_Store);
             if (key != null) m_Cache!.Put(key, preview, recorder!.Paths);
-        }
-
-        /// <summary>
-        /// Writes the HTML report's pages at <paramref name="path"/> (relative to the output folder, or absolute inside it),
-        /// <paramref name="jobs"/> pages at a time, and removes the pages and swatches of an earlier run this one no longer
-        /// has; returns why not, or null.
-        /// </summary>
-        public static Diagnostic? WriteHtml(OutputManifest manifest, string root, string path, IReadOnlyList<FileResult> files,
-            IReadOnlyDictionary<MaterialResult, string> outputs, bool force, int jobs)
-        {
-            var relative = ReportPath(root, path);
-            if (relative == null)
-                return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(path),
-                    "the HTML report must be written inside the output folder", "not written; give a name such as report.html");
-            var pages = new List<KeyValuePair<string, System.Func<string>>>(HtmlReport.Pages(files, outputs, relative));
-            var problems = new Diagnostic?[pages.Count];
-            ParallelWork.ForEach(Enumerable.Range(0, pages.Count).ToList(), jobs,
-                i => problems[i] = manifest.Write(pages[i].Key, System.Text.Encoding.UTF8.GetBytes(pages[i].Value()), force));
-            manifest.RemoveStale(HtmlReport.FilesFolder(relative));
-            return problems.FirstOrDefault(p => p != null);
         }
 
         /// <summary>The report's path relative to the output folder (forward slashes), or null when it would leave it.</summary>

@@ -56,16 +56,22 @@ namespace MaterialConverter.Tests.Conversion
             Assert.That(visitedFour, Is.EqualTo(visitedOne));
         }
 
-        [Test]
-        public void GivenAReport_WhenWrittenInPieces_ThenItIsTheSameTextAsTheWholeReport()
+        [TestCase(7)]
+        [TestCase(1)]
+        [TestCase(0)]
+        public void GivenAReport_WhenWrittenAFileAtATime_ThenItIsTheSameTextAsTheWholeReport(int count)
         {
-            var files = Convert(2, 7, out _);
-            var outputs = new Dictionary<MaterialResult, string> { [files[1].Materials[2]] = "f1/m2.ocs" };
+            var files = Convert(2, count, out _);
+            var outputs = new Dictionary<MaterialResult, string>();
+            if (count > 1) outputs[files[1].Materials[2]] = "f1/m2.ocs";
             var total = TimeSpan.FromMilliseconds(1234.5);
             var whole = ConversionReport.ToText(ConversionReport.Build(files, outputs, total));
-            var pieces = new StringWriter();
-            ConversionReport.Write(pieces, files, outputs, total);
-            Assert.That(pieces.ToString(), Is.EqualTo(whole));
+            var entries = new StringWriter();
+            var writer = new ConversionReportWriter(entries);
+            foreach (var file in files) writer.Add(file, outputs);
+            var report = new StringWriter();
+            writer.Finish(report, total, new StringReader(entries.ToString()));
+            Assert.That(report.ToString(), Is.EqualTo(whole));
         }
     }
 }
