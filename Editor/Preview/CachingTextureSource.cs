@@ -12,8 +12,11 @@ namespace MaterialConverter.Preview
     /// </summary>
     public sealed class CachingTextureSource : ITextureSource
     {
-        /// <summary>The default budget: some 300 images reduced for a 128-pixel swatch, with the levels they are sampled at.</summary>
-        public const long DefaultBudgetBytes = 512L << 20;
+        /// <summary>
+        /// The default budget: some 250 maps of 512 pixels or more, each reduced for a 128-pixel swatch (256 x 256 bytes and
+        /// the float level it is sampled at, 1.3 MB; a bump map's slopes 1 MB more).
+        /// </summary>
+        public const long DefaultBudgetBytes = 384L << 20;
 
         private readonly ITextureSource m_Inner;
         private readonly long m_Budget;

@@ -11,13 +11,13 @@ namespace MaterialConverter.Workflow
     /// </summary>
     public sealed class SwatchPreviews
     {
-        /// <summary>One cache for the session: materials of one model share their images.</summary>
+        /// <summary>One cache for the session: materials of one model share their images, each reduced to what a default swatch samples.</summary>
         private readonly CachingTextureSource m_Textures;
         private readonly ConditionalWeakTable<MaterialResult, SizedPreview> m_Cache = new ConditionalWeakTable<MaterialResult, SizedPreview>();
 
         public SwatchPreviews(ITextureSource textures)
         {
-            m_Textures = new CachingTextureSource(textures);
+            m_Textures = new CachingTextureSource(textures, CachingTextureSource.DefaultBudgetBytes, new SwatchOptions().TexelsNeeded);
         }
 
         /// <summary>Both swatches of <paramref name="material"/> at <paramref name="size"/> pixels, rendered once.</summary>
