@@ -15,6 +15,7 @@ namespace MaterialConverter.Preview
         public const int MaxSize = 512;
 
         private static readonly float[] s_SrgbToLinear = SrgbTable();
+        private static readonly float[] s_Scaled = ScaledTable();
 
         private readonly byte[]? m_Bytes;
         private readonly float[]? m_Floats;
@@ -139,11 +140,11 @@ namespace MaterialConverter.Preview
                 var texels = new System.Numerics.Vector4[Width * Height];
                 if (m_Bytes != null)
                 {
+                    // A table per space: the colour channels decoded (or scaled) once per code, alpha always scaled.
+                    var colour = decode ? s_SrgbToLinear : s_Scaled;
                     var b = m_Bytes;
-                    for (var i = 0; i < texels.Length; i++)
-                        texels[i] = decode
-                            ? new System.Numerics.Vector4(s_SrgbToLinear[b[i * 4]], s_SrgbToLinear[b[i * 4 + 1]], s_SrgbToLinear[b[i * 4 + 2]], b[i * 4 + 3] * (1f / 255f))
-                            : new System.Numerics.Vector4(b[i * 4] * (1f / 255f), b[i * 4 + 1] * (1f / 255f), b[i * 4 + 2] * (1f / 255f), b[i * 4 + 3] * (1f / 255f));
+                    for (int i = 0, p = 0; i < texels.Length; i++, p += 4)
+                        texels[i] = new System.Numerics.Vector4(colour[b[p]], colour[b[p + 1]], colour[b[p + 2]], s_Scaled[b[p + 3]]);
                 }
                 else
                 {
@@ -171,6 +172,14 @@ namespace MaterialConverter.Preview
         {
             if (width <= 0 || height <= 0 || (long)width * height * channels != length)
                 throw new ArgumentException("The pixel buffer does not match " + width + " x " + height + " x " + channels + ".");
+        }
+
+        /// <summary>The 256 8-bit codes as 0..1, the same floats as code x (1 / 255).</summary>
+        private static float[] ScaledTable()
+        {
+            var table = new float[256];
+            for (var i = 0; i < 256; i++) table[i] = i * (1f / 255f);
+            return table;
         }
 
         /// <summary>The 256 8-bit codes decoded as <see cref="ColorMath.SrgbToLinear"/> decodes them, once.</summary>

@@ -1,5 +1,6 @@
 using System;
 using System.Buffers.Binary;
+using System.Collections.Generic;
 using System.IO;
 using System.IO.Compression;
 using System.Runtime.Intrinsics;
@@ -36,7 +37,7 @@ namespace MaterialConverter.Cli
             problem = null;
             int width = 0, height = 0, depth = 0, colour = -1;
             byte[]? palette = null, transparency = null;
-            var data = new MemoryStream();
+            var data = new IdatStream(png);
             var offset = 8;
             while (offset + 12 <= png.Length)
             {
@@ -59,12 +60,11 @@ namespace MaterialConverter.Cli
                 }
                 else if (type.SequenceEqual("PLTE"u8)) palette = body.ToArray();
                 else if (type.SequenceEqual("tRNS"u8)) transparency = body.ToArray();
-                else if (type.SequenceEqual("IDAT"u8)) data.Write(body);
+                else if (type.SequenceEqual("IDAT"u8)) data.Add(offset - 4 - length, length);
                 else if (type.SequenceEqual("IEND"u8)) break;
             }
             if (colour < 0) return Fail("it has no header chunk", out problem);
             if (colour == 3 && (palette == null || palette.Length < 3)) return Fail("its palette is missing", out problem);
-            data.Position = 0;
             try
             {
                 using var zlib = new ZLibStream(data, CompressionMode.Decompress);
@@ -189,6 +189,45 @@ namespace MaterialConverter.Cli
         /// <summary>The 4 bytes at <paramref name="i"/> as the low 16-bit lanes of a vector.</summary>
         private static Vector128<short> Widen(ReadOnlySpan<byte> bytes, int i)
             => Vector128.WidenLower(Vector128.CreateScalarUnsafe(BinaryPrimitives.ReadUInt32LittleEndian(bytes.Slice(i))).AsByte()).AsInt16();
+
+        /// <summary>The IDAT chunks' data read in place, one after the other, as the one zlib stream they are together.</summary>
+        private sealed class IdatStream : Stream
+        {
+            private readonly byte[] m_Png;
+            private readonly List<(int Offset, int Length)> m_Chunks = new List<(int, int)>();
+            private int m_Chunk, m_Position;
+
+            public IdatStream(byte[] png) => m_Png = png;
+
+            public void Add(int offset, int length) => m_Chunks.Add((offset, length));
+
+            public override int Read(byte[] buffer, int offset, int count) => Read(buffer.AsSpan(offset, count));
+
+            public override int Read(Span<byte> buffer)
+            {
+                while (m_Chunk < m_Chunks.Count && m_Position == m_Chunks[m_Chunk].Length)
+                {
+                    m_Chunk++;
+                    m_Position = 0;
+                }
+                if (m_Chunk == m_Chunks.Count) return 0;
+                var (start, length) = m_Chunks[m_Chunk];
+                var n = Math.Min(buffer.Length, length - m_Position);
+                m_Png.AsSpan(start + m_Position, n).CopyTo(buffer);
+                m_Position += n;
+                return n;
+            }
+
+            public override bool CanRead => true;
+            public override bool CanSeek => false;
+            public override bool CanWrite => false;
+            public override long Length => throw new NotSupportedException();
+            public override long Position { get => throw new NotSupportedException(); set => throw new NotSupportedException(); }
+            public override void Flush() { }
+            public override long Seek(long offset, SeekOrigin origin) => throw new NotSupportedException();
+            public override void SetLength(long value) => throw new NotSupportedException();
+            public override void Write(byte[] buffer, int offset, int count) => throw new NotSupportedException();
+        }
 
         /// <summary>One unfiltered scanline as 8-bit RGBA; 16-bit samples keep their high byte; tRNS makes its colour transparent.</summary>
         private static void ToRgba(byte[] line, byte[] rgba, int width, int bytesPerSample, int colour, byte[]? palette, byte[]? transparency)
