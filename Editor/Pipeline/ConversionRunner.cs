@@ -187,8 +187,11 @@ namespace MaterialConverter.Pipeline
             return files;
         }
 
-        /// <summary>How many files each thread has in flight: enough to even out files of different sizes, few enough to bound memory.</summary>
-        public const int FilesPerJob = 4;
+        /// <summary>
+        /// How many files a batch takes per thread. Materials, not files, are spread over the threads, so one is enough to keep
+        /// them busy; small batches let the caller write each batch while the next is drawn, instead of waiting on a large one.
+        /// </summary>
+        public const int FilesPerJob = 1;
 
         private static string RelativeTo(string folder, string file)
         {
