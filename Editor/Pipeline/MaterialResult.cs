@@ -39,12 +39,11 @@ namespace MaterialConverter.Pipeline
         public MaterialPreview AddPreview(ITextureSource textures, PreviewSettings settings)
         {
             var preview = MaterialPreviewer.Preview(Source, Build.Graph, textures, settings);
-            Diagnostics.AddRange(preview.Diagnostics);
-            Preview = preview;
+            AttachPreview(preview);
             return preview;
         }
 
-        /// <summary>Takes a preview drawn earlier for this very material (a preview cache's), as <see cref="AddPreview"/> would have drawn it.</summary>
+        /// <summary>Keeps <paramref name="preview"/>, drawn for this very material (now or by an earlier run: a preview cache's), and adds its diagnostics.</summary>
         public void AttachPreview(MaterialPreview preview)
         {
             Diagnostics.AddRange(preview.Diagnostics);

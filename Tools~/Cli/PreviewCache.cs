@@ -3,7 +3,6 @@ using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.IO;
 using System.Reflection;
-using System.Security.Cryptography;
 using System.Text;
 using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.Options;
@@ -65,7 +64,7 @@ namespace MaterialConverter.Cli
                 .Append("\nmaterial ").Append(source.Location).Append(' ').Append(source.Name).Append(" #").Append(source.DuplicateIndex);
             foreach (var texture in source.Textures)
                 key.Append("\ntexture ").Append(texture.Slot).Append('|').Append(texture.PathAsWritten).Append('|').Append(texture.ResolvedPath).Append('|').Append(texture.ResolvedHow);
-            return Hex(SHA256.HashData(Encoding.UTF8.GetBytes(key.ToString())));
+            return MaterialConverter.Pipeline.ContentHash.Of(Encoding.UTF8.GetBytes(key.ToString()));
         }
 
         /// <summary>The preview stored under <paramref name="key"/>, when every image it loaded is unchanged; null otherwise.</summary>
@@ -223,7 +222,7 @@ namespace MaterialConverter.Cli
                 try
                 {
                     using var stream = File.OpenRead(p);
-                    return Hex(SHA256.HashData(stream));
+                    return MaterialConverter.Pipeline.ContentHash.Of(stream);
                 }
                 catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is ArgumentException || e is NotSupportedException)
                 {
@@ -253,8 +252,6 @@ namespace MaterialConverter.Cli
         private string EntryPath(string key) => Path.Combine(m_Folder, "previews", key.Substring(0, 2), key + ".json");
         /// <summary>Where a swatch named "swatches/0123abcd....png" is kept.</summary>
         private string SwatchPath(string name) => Path.Combine(m_Folder, name);
-
-        private static string Hex(byte[] bytes) => Convert.ToHexString(bytes).ToLowerInvariant();
 
         /// <summary>
         /// This build: the module version id of every assembly whose code shapes a preview (a new id whenever it is

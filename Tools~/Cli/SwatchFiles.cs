@@ -1,7 +1,7 @@
 using System;
 using System.Collections.Generic;
-using System.Security.Cryptography;
 using MaterialConverter.Model.Diagnostics;
+using MaterialConverter.Pipeline;
 using MaterialConverter.Preview;
 
 namespace MaterialConverter.Cli
@@ -39,7 +39,8 @@ namespace MaterialConverter.Cli
             }
         }
 
-        public static string NameOf(byte[] png) => Folder + "/" + Convert.ToHexString(SHA256.HashData(png), 0, 8).ToLowerInvariant() + ".png";
+        /// <summary>"swatches/" and the first 16 hex digits of the PNG's SHA-256 (<see cref="ContentHash"/>).</summary>
+        public static string NameOf(byte[] png) => Folder + "/" + ContentHash.Of(png).Substring(0, 16) + ".png";
 
         public string Store(byte[] png)
         {
