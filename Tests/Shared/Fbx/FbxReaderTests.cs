@@ -275,6 +275,8 @@ namespace MaterialConverter.Tests.Fbx
             });
             thread.Start();
             thread.Join();
+            // An ignored or inconclusive test (no corpus beside a fresh clone) keeps its outcome across the thread.
+            if (failure is ResultStateException outcome) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(outcome).Throw();
             if (failure != null) throw new System.InvalidOperationException("the read failed", failure);
             return result;
         }
