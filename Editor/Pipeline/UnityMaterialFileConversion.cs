@@ -33,7 +33,7 @@ namespace MaterialConverter.Pipeline
             if (reader == null)
             {
                 result.Diagnostics.Add(Severity.Error, ConversionCodes.UnsupportedInput, new SourceLocation(path),
-                    "Reading Unity .mat files needs a YAML reader, which this host does not provide (matconv does; the Unity window reads materials itself).", "skipped it");
+                    "Reading Unity .mat files needs a Unity material reader, which whoever runs this conversion did not give it (matconv reads the YAML and the .meta files; the Unity editor reads materials through the AssetDatabase).", "skipped it");
                 return result;
             }
             var file = reader.Read(path);

@@ -67,7 +67,7 @@ namespace MaterialConverter.Editor.Window
                 return;
             }
             tree.CloneTree(rootVisualElement);
-            m_Converter = new RunnerSourceConverter();
+            m_Converter = UnityProject.NewConverter();
             var session = UnityProject.NewSession(m_Converter);
             m_Session = session;
             var problem = Restore(session, out var fresh);

@@ -3,6 +3,7 @@ using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.IO;
 using MaterialConverter.Model.Options;
 using MaterialConverter.Pipeline;
+using MaterialConverter.Readers.UnityMaterial;
 
 namespace MaterialConverter.Workflow
 {
@@ -16,14 +17,19 @@ namespace MaterialConverter.Workflow
 
         /// <param name="fileSystem">Where files are read; the physical one by default.</param>
         /// <param name="fbxReader">How FBX files are read; null for the built-in reader (see <see cref="FbxMaterialReaders"/>).</param>
-        public RunnerSourceConverter(IFileSystem? fileSystem = null, IFbxMaterialReader? fbxReader = null)
+        /// <param name="unityMaterials">How Unity .mat files are read (the editor's Material API); null reports them unread.</param>
+        public RunnerSourceConverter(IFileSystem? fileSystem = null, IFbxMaterialReader? fbxReader = null, IUnityMaterialFileReader? unityMaterials = null)
         {
             m_FileSystem = fileSystem ?? PhysicalFileSystem.Instance;
             FbxReader = fbxReader;
+            UnityMaterials = unityMaterials;
         }
 
         /// <summary>How FBX files are read; null for the built-in reader. A host may switch it between scans.</summary>
         public IFbxMaterialReader? FbxReader { get; set; }
+
+        /// <summary>How Unity .mat files are read; null leaves them reported as unread (see <see cref="UnityMaterialFileConversion"/>).</summary>
+        public IUnityMaterialFileReader? UnityMaterials { get; }
 
         public List<string> Plan(IEnumerable<string> inputs, ConversionOptions options, DiagnosticBag diagnostics)
             => new ConversionRunner(options, m_FileSystem).Plan(inputs, diagnostics);
@@ -32,6 +38,7 @@ namespace MaterialConverter.Workflow
         {
             var runner = new ConversionRunner(options, m_FileSystem);
             if (FbxReader != null) runner.FbxMaterialReader = FbxReader;
+            runner.UnityMaterials = UnityMaterials;
             return runner.Convert(path);
         }
 

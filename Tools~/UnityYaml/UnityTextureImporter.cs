@@ -11,7 +11,8 @@ namespace MaterialConverter.UnityYaml
     /// The TextureImporter settings of a texture's .meta that change how Unity samples it: sRGBTexture (mipmaps.sRGBTexture; a
     /// top-level linearTexture in old files), textureSettings.wrapU / wrapV (or the older single wrapMode), textureType
     /// (1 = Normal map), bumpmap.flipGreenChannel (a DirectX normal map Unity flips on import), and bumpmap.convertToNormalMap
-    /// with heightScale (a grayscale height map Unity turns into normals on import).
+    /// with heightScale (a grayscale height map Unity turns into normals on import). They become
+    /// <see cref="UnityTextureImporterSettings"/>, whose rules the editor's reader applies to the TextureImporter alike.
     /// </summary>
     internal static class UnityTextureImporter
     {
@@ -34,36 +35,24 @@ namespace MaterialConverter.UnityYaml
                 return;
             }
             if (importer == null) return;
+            var settings = new UnityTextureImporterSettings();
             var srgb = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "sRGBTexture"));
             var linear = UnityYamlNodes.Number(UnityYamlNodes.Child(importer, "linearTexture"));
-            if (srgb != null) texture.Srgb = srgb.Value != 0;
-            else if (linear != null) texture.Srgb = linear.Value == 0;
+            if (srgb != null) settings.SrgbTexture = srgb.Value != 0;
+            else if (linear != null) settings.SrgbTexture = linear.Value == 0;
             var type = UnityYamlNodes.Number(UnityYamlNodes.Child(importer, "textureType"));
-            if (type != null)
-            {
-                texture.IsNormalMap = type.Value == 1;
-                // The Normal map texture type is always sampled linearly, whatever sRGBTexture says.
-                if (type.Value == 1) texture.Srgb = false;
-            }
+            if (type != null) settings.TextureType = (int)type.Value;
             var flip = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "flipGreenChannel"));
-            if (flip != null) texture.FlipGreenChannel = flip.Value != 0;
+            if (flip != null) settings.FlipGreenChannel = flip.Value != 0;
             var fromGrayscale = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "convertToNormalMap"));
-            if (fromGrayscale != null) texture.ConvertToNormalMap = fromGrayscale.Value != 0;
-            var bumpiness = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "heightScale"));
-            if (bumpiness != null && !double.IsNaN(bumpiness.Value) && !double.IsInfinity(bumpiness.Value)) texture.HeightmapScale = bumpiness.Value;
-            var wrapU = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "wrapU"));
-            var wrapV = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "wrapV"));
+            if (fromGrayscale != null) settings.ConvertToNormalMap = fromGrayscale.Value != 0;
+            settings.HeightmapScale = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "heightScale"));
             var wrap = UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "wrapMode"));
-            texture.WrapU = Wrap(wrapU ?? wrap);
-            texture.WrapV = Wrap(wrapV ?? wrap);
+            settings.WrapU = WrapMode(UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "wrapU")) ?? wrap);
+            settings.WrapV = WrapMode(UnityYamlNodes.Number(UnityYamlNodes.Find(importer, "wrapV")) ?? wrap);
+            settings.ApplyTo(texture);
         }
 
-        /// <summary>-1 means "the default" (Repeat) in importer files.</summary>
-        private static UnityTextureWrap? Wrap(double? value)
-        {
-            if (value == null) return null;
-            var v = (int)value.Value;
-            return v >= 0 && v <= 3 ? (UnityTextureWrap)v : UnityTextureWrap.Repeat;
-        }
+        private static int? WrapMode(double? value) => value == null ? (int?)null : (int)value.Value;
     }
 }

@@ -17,9 +17,6 @@ namespace MaterialConverter.UnityYaml
     /// </summary>
     public sealed class UnityYamlMaterialReader : IUnityMaterialFileReader
     {
-        /// <summary>GUID of Unity's built-in resources ("Default-Material", "UnityWhite", ...), which have no file.</summary>
-        private const string k_BuiltinExtra = "0000000000000000f000000000000000";
-        private const string k_BuiltinDefault = "0000000000000000e000000000000000";
         private const int k_MaxFlowDepth = 64;
         private const int k_MaxIndent = 256;
 
@@ -159,11 +156,10 @@ namespace MaterialConverter.UnityYaml
                 snapshot.ShaderFileId = UnityYamlNodes.FileId(UnityYamlNodes.Child(shader, "fileID"));
             }
             var keywords = UnityYamlNodes.Text(UnityYamlNodes.Child(node, "m_ShaderKeywords"));
-            if (keywords != null)
-                foreach (var k in keywords.Split(new[] { ' ' }, StringSplitOptions.RemoveEmptyEntries)) snapshot.Keywords.Add(k);
+            if (keywords != null) UnitySnapshotRules.AddKeywords(snapshot, keywords);
             if (UnityYamlNodes.Child(node, "m_ValidKeywords") is YamlSequenceNode valid)
                 foreach (var k in valid.Children)
-                    if (UnityYamlNodes.Text(k) is string keyword && !snapshot.Keywords.Contains(keyword)) snapshot.Keywords.Add(keyword);
+                    if (UnityYamlNodes.Text(k) is string keyword) UnitySnapshotRules.AddKeyword(snapshot, keyword);
             var queue = UnityYamlNodes.Number(UnityYamlNodes.Child(node, "m_CustomRenderQueue"));
             if (queue != null) snapshot.RenderQueue = (int)queue.Value;
             if (UnityYamlNodes.Child(node, "stringTagMap") is YamlMappingNode tags)
@@ -207,12 +203,7 @@ namespace MaterialConverter.UnityYaml
                 d.Add(Severity.Error, UnityMaterialCodes.WrongShape, at, name + " is not a number ('" + (UnityYamlNodes.Text(value) ?? "(a structure)") + "').", "ignored it");
                 return;
             }
-            if (double.IsNaN(number.Value) || double.IsInfinity(number.Value))
-            {
-                d.Add(Severity.Info, UnityMaterialCodes.NotFinite, at, name + " is " + UnityYamlNodes.Text(value) + " (Unity writes Infinity for \"no limit\").", "left it out");
-                return;
-            }
-            into.Add(new UnityFloatProperty(name, number.Value, at));
+            UnitySnapshotRules.AddNumber(into, d, name, number.Value, UnityYamlNodes.Text(value), at);
         }
 
         private static void Color(UnityMaterialSnapshot snapshot, string name, YamlNode value, string path)
@@ -227,15 +218,7 @@ namespace MaterialConverter.UnityYaml
                 snapshot.Diagnostics.Add(Severity.Error, UnityMaterialCodes.WrongShape, at, name + " is not a colour {r, g, b, a}.", "ignored it");
                 return;
             }
-            foreach (var v in new[] { r.Value, g.Value, b.Value, a })
-            {
-                if (!double.IsNaN(v) && !double.IsInfinity(v)) continue;
-                snapshot.Diagnostics.Add(Severity.Info, UnityMaterialCodes.NotFinite, at,
-                    name + " has a component that is not a finite number (Unity writes Infinity for \"no limit\", as in HDRP's _CameraFadeParams).", "left it out");
-                return;
-            }
-            // A .mat file does not say how a colour is encoded: that depends on the shader's [HDR] flags, which the interpreter knows.
-            snapshot.Colors.Add(new UnityColorProperty(name, r.Value, g.Value, b.Value, a, UnityColorSpace.Unknown, at));
+            UnitySnapshotRules.AddColor(snapshot, name, r.Value, g.Value, b.Value, a, at);
         }
 
         private static void Texture(UnityMaterialSnapshot snapshot, string name, YamlNode value, string path, UnityGuidIndex index)
@@ -253,13 +236,7 @@ namespace MaterialConverter.UnityYaml
             texture.OffsetV = UnityYamlNodes.Number(UnityYamlNodes.Child(offset, "y")) ?? 0;
             snapshot.Textures.Add(texture);
             if (!texture.IsBound) return;
-            if (string.Equals(texture.Guid, k_BuiltinExtra, StringComparison.OrdinalIgnoreCase) || string.Equals(texture.Guid, k_BuiltinDefault, StringComparison.OrdinalIgnoreCase))
-            {
-                snapshot.Diagnostics.Add(Severity.Info, UnityMaterialCodes.BuiltinTexture, at,
-                    name + " is a Unity built-in texture (file id " + texture.FileId + "), which has no file.", "left it out");
-                texture.Guid = null;
-                return;
-            }
+            if (UnitySnapshotRules.LeaveOutBuiltin(snapshot, texture)) return;
             var meta = index.MetaOf(texture.Guid!);
             if (meta == null)
             {

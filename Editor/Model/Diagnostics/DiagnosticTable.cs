@@ -249,6 +249,8 @@ namespace MaterialConverter.Model.Diagnostics
             Row("UMAT009", Info, Unity),
             Row("UMAT010", Info, Unity),
             Row("UMAT011", Info, Unity),
+            Row("UMAT012", Error, Unity),
+            Row("UMAT013", Info, Unity),
             // UnityInterpretationCodes (diagnostics-unity.md)
             Row("UMAT101", Info, Unity),
             Row("UMAT102", Approximated, Unity, Review),

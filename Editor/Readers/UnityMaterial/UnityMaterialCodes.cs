@@ -2,7 +2,8 @@
 namespace MaterialConverter.Readers.UnityMaterial
 {
     /// <summary>
-    /// Diagnostic codes of reading Unity materials (.mat YAML, .meta GUID lookup) into snapshots (Documentation~/diagnostics-unity.md).
+    /// Diagnostic codes of reading Unity materials (.mat YAML and .meta GUID lookup in matconv; SerializedObject and the
+    /// AssetDatabase in the editor) into snapshots (Documentation~/diagnostics-unity.md).
     /// Reader codes are UMAT0xx; the interpreters' are UMAT1xx (<see cref="MaterialConverter.Interpretation.Unity.UnityInterpretationCodes"/>).
     /// </summary>
     public static class UnityMaterialCodes
@@ -29,5 +30,9 @@ namespace MaterialConverter.Readers.UnityMaterial
         public const string IndexTruncated = "UMAT010";
         /// <summary>A texture's .meta could not be read for importer settings (sRGB, wrap); Unity's defaults were assumed.</summary>
         public const string MetaUnreadable = "UMAT011";
+        /// <summary>The editor was given a .mat outside the open project's Assets and Packages folders, which Unity cannot load.</summary>
+        public const string NotInProject = "UMAT012";
+        /// <summary>The material names no shader, or one that is not in the project (the editor tells; a .mat file alone cannot).</summary>
+        public const string ShaderMissing = "UMAT013";
     }
 }

@@ -11,7 +11,7 @@ namespace MaterialConverter.Readers.UnityMaterial
     /// </summary>
     public static class UnityShaderNames
     {
-        public const string BuiltinGuid = "0000000000000000f000000000000000";
+        public const string BuiltinGuid = UnitySnapshotRules.BuiltinExtraGuid;
         /// <summary>The file id of a Shader Graph asset's shader (the perception sample's conveyor_metal_mat).</summary>
         public const long ShaderGraphFileId = -6465566751694194690;
 

@@ -18,6 +18,20 @@ namespace UnityEditor
         // UnityCsReference Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs: public static string GUIDToAssetPath(string guid)
         public static string GUIDToAssetPath(string guid) => throw null;
 
+        // UnityCsReference Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs: [Obsolete("Please use the overload of this function that uses a long data type for the localId parameter, ...", true)] public static bool TryGetGUIDAndLocalFileIdentifier(Object obj, out string guid, out int localId)
+        [System.Obsolete("Please use the overload of this function that uses a long data type for the localId parameter, because this version can return a localID that has overflowed. This can happen when called on objects that are part of a Prefab.", true)]
+        public static bool TryGetGUIDAndLocalFileIdentifier(Object obj, out string guid, out int localId) => throw null;
+
+        // UnityCsReference Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs: [Obsolete(..., true)] public static bool TryGetGUIDAndLocalFileIdentifier(int instanceID, out string guid, out int localId)
+        [System.Obsolete("Please use the overload of this function that uses a long data type for the localId parameter, because this version can return a localID that has overflowed. This can happen when called on objects that are part of a Prefab.", true)]
+        public static bool TryGetGUIDAndLocalFileIdentifier(int instanceID, out string guid, out int localId) => throw null;
+
+        // UnityCsReference Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs: public static bool TryGetGUIDAndLocalFileIdentifier(Object obj, out string guid, out long localId)
+        public static bool TryGetGUIDAndLocalFileIdentifier(Object obj, out string guid, out long localId) => throw null;
+
+        // UnityCsReference Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs: public static bool TryGetGUIDAndLocalFileIdentifier(int instanceID, out string guid, out long localId)
+        public static bool TryGetGUIDAndLocalFileIdentifier(int instanceID, out string guid, out long localId) => throw null;
+
         // UnityCsReference Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs: extern public static string GetAssetPath(Object assetObject)
         public static string GetAssetPath(Object assetObject) => throw null;
 
