@@ -79,6 +79,11 @@ namespace MaterialConverter.Editor.Tests
             AssetDatabase.SaveAssets();
             var session = Project.Session(path);
             var item = session.Items.Single();
+            // The editor's reader read it: the shader by name, the red base colour in the converted surface.
+            Assert.That(item.Result.Source.Flavour, Is.EqualTo(red.shader.name));
+            var baseColor = item.Result.Surface.BaseColor!.Constant!;
+            Assert.That(baseColor[0], Is.EqualTo(1).Within(1e-4), "red");
+            Assert.That(baseColor[1], Is.EqualTo(0).Within(1e-4));
             using (var previews = new EditorPreviews())
             {
                 var picture = previews.UnitySource(item, 64);
