@@ -17,7 +17,7 @@ namespace MaterialConverter.Workflow
 
         /// <param name="fileSystem">Where files are read; the physical one by default.</param>
         /// <param name="fbxReader">How FBX files are read; null for the built-in reader (see <see cref="FbxMaterialReaders"/>).</param>
-        /// <param name="unityMaterials">How Unity .mat files are read (the editor's Material API); null reports them unread.</param>
+        /// <param name="unityMaterials">How Unity .mat files are read (the editor gives its AssetDatabase reader); null reports them unread.</param>
         public RunnerSourceConverter(IFileSystem? fileSystem = null, IFbxMaterialReader? fbxReader = null, IUnityMaterialFileReader? unityMaterials = null)
         {
             m_FileSystem = fileSystem ?? PhysicalFileSystem.Instance;
