@@ -19,6 +19,9 @@ namespace MaterialConverter.Editor.Integration
     /// </summary>
     public sealed class EditorMaterialReader : IUnityMaterialFileReader
     {
+        /// <summary>The AssetDatabase and SerializedObject are Unity's main thread's only.</summary>
+        public bool ReadsOnAnyThread => false;
+
         public UnityMaterialFile Read(string path)
         {
             var root = UnityProject.Root;

@@ -116,6 +116,12 @@ namespace MaterialConverter.Pipeline
             return planned;
         }
 
+        /// <summary>
+        /// Whether converting <paramref name="path"/> may run on a worker thread beside other files; false when its reader
+        /// calls a thread-bound host API (the editor's Unity material reader), so a parallel scan converts it on its own thread.
+        /// </summary>
+        public bool ConvertsOnAnyThread(string path) => FormatOf(path)?.ConvertsOnAnyThread ?? true;
+
         /// <summary>Converts one planned file with its format's conversion.</summary>
         public FileResult Convert(string path)
         {

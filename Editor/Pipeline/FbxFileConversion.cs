@@ -26,6 +26,9 @@ namespace MaterialConverter.Pipeline
 
         public IEnumerable<string> FilesItReads(string fullPath) => Array.Empty<string>();
 
+        // The built-in reader keeps its buffers per thread; the FBX SDK reader serialises its own imports.
+        public bool ConvertsOnAnyThread => true;
+
         public FileResult Convert(string path)
         {
             var clock = Stopwatch.StartNew();

@@ -15,5 +15,8 @@ namespace MaterialConverter.Pipeline
         IEnumerable<string> FilesItReads(string fullPath);
 
         FileResult Convert(string path);
+
+        /// <summary>Whether <see cref="Convert"/> may run on any thread, beside other conversions (see <see cref="ConversionRunner.ConvertsOnAnyThread"/>).</summary>
+        bool ConvertsOnAnyThread { get; }
     }
 }

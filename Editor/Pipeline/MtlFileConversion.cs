@@ -24,6 +24,8 @@ namespace MaterialConverter.Pipeline
 
         public IEnumerable<string> FilesItReads(string fullPath) => Array.Empty<string>();
 
+        public bool ConvertsOnAnyThread => true;
+
         public FileResult Convert(string path)
         {
             var clock = Stopwatch.StartNew();

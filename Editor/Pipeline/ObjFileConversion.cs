@@ -30,6 +30,9 @@ namespace MaterialConverter.Pipeline
                 if (library.ResolvedPath != null) yield return library.ResolvedPath;
         }
 
+        // OBJ and MTL reading is pure: nothing shared between files.
+        public bool ConvertsOnAnyThread => true;
+
         public FileResult Convert(string path)
         {
             var clock = Stopwatch.StartNew();

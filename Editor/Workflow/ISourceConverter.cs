@@ -18,6 +18,9 @@ namespace MaterialConverter.Workflow
         /// <summary>One planned file converted; per-material overrides are in <paramref name="options"/>.</summary>
         FileResult Convert(string path, ConversionOptions options);
 
+        /// <summary>Whether <see cref="Convert"/> of <paramref name="path"/> may run on a worker thread (false: on the scanning thread).</summary>
+        bool ConvertsOnAnyThread(string path);
+
         /// <summary>The full path the converter reads for a path the user gave (project-relative paths are relative to the project).</summary>
         string GetFullPath(string path);
     }

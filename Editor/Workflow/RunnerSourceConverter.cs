@@ -42,6 +42,8 @@ namespace MaterialConverter.Workflow
             return runner.Convert(path);
         }
 
+        public bool ConvertsOnAnyThread(string path) => new ConversionRunner(new ConversionOptions(), m_FileSystem) { UnityMaterials = UnityMaterials }.ConvertsOnAnyThread(path);
+
         public string GetFullPath(string path) => m_FileSystem.GetFullPath(path);
     }
 }

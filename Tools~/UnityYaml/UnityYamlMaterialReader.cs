@@ -32,6 +32,9 @@ namespace MaterialConverter.UnityYaml
         public long MaxFileBytes { get; set; } = 16L * 1024 * 1024;
         public int MaxMetaFiles { get; set; } = 200000;
 
+        /// <summary>Reads share only the GUID indexes, built once per project under a lock.</summary>
+        public bool ReadsOnAnyThread => true;
+
         public UnityMaterialFile Read(string path)
         {
             var file = new UnityMaterialFile(path);
@@ -91,8 +94,12 @@ namespace MaterialConverter.UnityYaml
 
         private UnityGuidIndex Index(string root)
         {
-            if (!m_Indexes.TryGetValue(root, out var index)) m_Indexes[root] = index = UnityGuidIndex.Build(root, MaxMetaFiles);
-            return index;
+            // Parallel reads of one project wait for the first to index it rather than each walking its .meta files.
+            lock (m_Indexes)
+            {
+                if (!m_Indexes.TryGetValue(root, out var index)) m_Indexes[root] = index = UnityGuidIndex.Build(root, MaxMetaFiles);
+                return index;
+            }
         }
 
         /// <summary>

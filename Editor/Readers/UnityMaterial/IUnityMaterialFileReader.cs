@@ -9,5 +9,11 @@ namespace MaterialConverter.Readers.UnityMaterial
     {
         /// <summary>Reads every Material in <paramref name="path"/>; never throws on bad data (problems are diagnostics).</summary>
         UnityMaterialFile Read(string path);
+
+        /// <summary>
+        /// Whether <see cref="Read"/> may run on any thread, beside other reads (a parallel scan); false when it calls an API
+        /// bound to one thread (the editor's AssetDatabase), so its files are read on the thread that scans.
+        /// </summary>
+        bool ReadsOnAnyThread { get; }
     }
 }

@@ -132,6 +132,8 @@ namespace MaterialConverter.Tests.UnityYaml
                 m_Snapshot = snapshot;
             }
 
+            public bool ReadsOnAnyThread => true;
+
             public UnityMaterialFile Read(string path)
             {
                 var file = new UnityMaterialFile(path);
