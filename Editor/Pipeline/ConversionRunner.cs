@@ -124,6 +124,12 @@ namespace MaterialConverter.Pipeline
             return planned;
         }
 
+        /// <summary>
+        /// Whether converting <paramref name="path"/> may run on a worker thread beside other files; false when its reader
+        /// calls a thread-bound host API (the editor's Unity material reader), so a parallel scan converts it on its own thread.
+        /// </summary>
+        public bool ConvertsOnAnyThread(string path) => FormatOf(path)?.ConvertsOnAnyThread ?? true;
+
         /// <summary>Converts one planned file with its format's conversion.</summary>
         public FileResult Convert(string path)
         {
@@ -146,8 +152,9 @@ namespace MaterialConverter.Pipeline
         /// taken a few per thread at a time (<see cref="FilesPerJob"/>), the next few while the caller handles the last, so
         /// what is in flight stays bounded however long the plan. Every stage works on its own file or material, and the
         /// run's shared caches (texture lookup, images) give answers that do not depend on order, so output, report order and
-        /// diagnostics are those of a one-thread run; with one job nothing leaves the calling thread. Runs lazily, as the
-        /// caller enumerates.
+        /// diagnostics are those of a one-thread run; with one job nothing leaves the calling thread, and a file whose reader
+        /// is bound to a thread (<see cref="ConvertsOnAnyThread"/>) is converted on the calling thread, the plan then not
+        /// drawn ahead. <paramref name="perMaterial"/> runs on any thread. Runs lazily, as the caller enumerates.
         /// </summary>
         public IEnumerable<FileResult> ConvertAll(IReadOnlyList<string> plan, int jobs, Action<FileResult, MaterialResult>? perMaterial = null)
         {
@@ -165,20 +172,29 @@ namespace MaterialConverter.Pipeline
                 yield break;
             }
             var window = jobs * FilesPerJob;
-            var next = Task.Run(() => Batch(plan, 0, window, jobs, perMaterial));
+            var anyThread = new bool[plan.Count];
+            var allAnyThread = true;
+            for (var i = 0; i < plan.Count; i++) allAnyThread &= anyThread[i] = ConvertsOnAnyThread(plan[i]);
+            if (!allAnyThread)
+            {
+                for (var start = 0; start < plan.Count; start += window)
+                    foreach (var file in Batch(plan, start, window, jobs, perMaterial, anyThread)) yield return file;
+                yield break;
+            }
+            var next = Task.Run(() => Batch(plan, 0, window, jobs, perMaterial, anyThread));
             for (var start = 0; start < plan.Count; start += window)
             {
                 var files = next.GetAwaiter().GetResult();
                 var following = start + window;
-                if (following < plan.Count) next = Task.Run(() => Batch(plan, following, window, jobs, perMaterial));
+                if (following < plan.Count) next = Task.Run(() => Batch(plan, following, window, jobs, perMaterial, anyThread));
                 foreach (var file in files) yield return file;
             }
         }
 
         /// <summary>Up to <paramref name="count"/> planned files from <paramref name="start"/>, converted and given their per-material step, in plan order.</summary>
-        private FileResult[] Batch(IReadOnlyList<string> plan, int start, int count, int jobs, Action<FileResult, MaterialResult>? perMaterial)
+        private FileResult[] Batch(IReadOnlyList<string> plan, int start, int count, int jobs, Action<FileResult, MaterialResult>? perMaterial, bool[] anyThread)
         {
-            var files = ParallelWork.Map(Math.Min(count, plan.Count - start), jobs, i => Convert(plan[start + i]));
+            var files = ParallelWork.Map(Math.Min(count, plan.Count - start), jobs, i => Convert(plan[start + i]), i => anyThread[start + i]);
             if (perMaterial == null) return files;
             var materials = new List<KeyValuePair<FileResult, MaterialResult>>();
             foreach (var file in files)

@@ -29,6 +29,9 @@ namespace MaterialConverter.Pipeline
         /// <summary>Embedded images go to "model.fbm", the folder the FBX SDK itself would name.</summary>
         public string ImageFolderExtension => ".fbm";
 
+        // The built-in reader keeps its buffers per thread; the FBX SDK reader serialises its own imports.
+        public bool ConvertsOnAnyThread => true;
+
         public FileResult Convert(string path)
         {
             var clock = Stopwatch.StartNew();

@@ -28,6 +28,8 @@ namespace MaterialConverter.Pipeline
         /// <summary>Embedded images go to a folder named after the file ("model" for model.glb).</summary>
         public string ImageFolderExtension => "";
 
+        public bool ConvertsOnAnyThread => true;
+
         public FileResult Convert(string path)
         {
             var clock = Stopwatch.StartNew();

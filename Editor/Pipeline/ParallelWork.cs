@@ -9,15 +9,19 @@ namespace MaterialConverter.Pipeline
     /// How the core spreads its work over threads, for the command line and the editor window alike: each item (a file, a
     /// material) is taken by the next free thread, one at a time, so long and short items even out; results are kept by
     /// index, so their order is the input's whatever the timing; with one job everything runs on the caller's thread, in
-    /// order. The work itself must touch only its own item and thread-safe shared state (never a Unity API).
+    /// order. The work itself must touch only its own item and thread-safe shared state (never a Unity API): an item that
+    /// cannot (a file the editor's Unity material reader reads) is named by <c>onAnyThread</c> and done on the caller's thread.
     /// </summary>
     public static class ParallelWork
     {
         /// <summary>The jobs a run uses when the user names none: every core.</summary>
         public static int DefaultJobs => Environment.ProcessorCount;
 
-        /// <summary><paramref name="work"/> for 0 .. <paramref name="count"/> - 1 on up to <paramref name="jobs"/> threads; the results by index.</summary>
-        public static T[] Map<T>(int count, int jobs, Func<int, T> work)
+        /// <summary>
+        /// <paramref name="work"/> for 0 .. <paramref name="count"/> - 1 on up to <paramref name="jobs"/> threads; the results by
+        /// index. Items <paramref name="onAnyThread"/> says no to are done afterwards on the caller's thread, in order.
+        /// </summary>
+        public static T[] Map<T>(int count, int jobs, Func<int, T> work, Func<int, bool>? onAnyThread = null)
         {
             var results = new T[count];
             if (jobs <= 1 || count <= 1)
@@ -25,10 +29,11 @@ namespace MaterialConverter.Pipeline
                 for (var i = 0; i < count; i++) results[i] = work(i);
                 return results;
             }
-            Parallel.ForEach(Partitioner.Create(0, count, 1), Options(jobs), range =>
-            {
-                for (var i = range.Item1; i < range.Item2; i++) results[i] = work(i);
-            });
+            var here = new List<int>();
+            var anywhere = new List<int>(count);
+            for (var i = 0; i < count; i++) (onAnyThread == null || onAnyThread(i) ? anywhere : here).Add(i);
+            Parallel.ForEach(Partitioner.Create(anywhere, EnumerablePartitionerOptions.NoBuffering), Options(jobs), i => results[i] = work(i));
+            foreach (var i in here) results[i] = work(i);
             return results;
         }
 

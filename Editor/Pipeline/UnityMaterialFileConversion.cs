@@ -25,6 +25,8 @@ namespace MaterialConverter.Pipeline
 
         public IEnumerable<string> FilesItReads(string fullPath) => Array.Empty<string>();
 
+        public bool ConvertsOnAnyThread => m_Context.UnityMaterials?.ReadsOnAnyThread ?? true;
+
         public FileResult Convert(string path)
         {
             var clock = Stopwatch.StartNew();
@@ -33,7 +35,7 @@ namespace MaterialConverter.Pipeline
             if (reader == null)
             {
                 result.Diagnostics.Add(Severity.Error, ConversionCodes.UnsupportedInput, new SourceLocation(path),
-                    "Reading Unity .mat files needs a YAML reader, which this host does not provide (matconv does; the Unity window reads materials itself).", "skipped it");
+                    "Reading Unity .mat files needs a Unity material reader, which whoever runs this conversion did not give it (matconv reads the YAML and the .meta files; the Unity editor reads materials through the AssetDatabase).", "skipped it");
                 return result;
             }
             var file = reader.Read(path);

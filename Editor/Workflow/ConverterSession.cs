@@ -73,9 +73,10 @@ namespace MaterialConverter.Workflow
         public void ClearInputs() => m_Inputs.Clear();
 
         /// <summary>
-        /// Reads and converts every input again, <see cref="Jobs"/> files at a time (core work only: the caller's thread
-        /// waits, and nothing here touches a Unity API), with the result a one-thread scan gives. Rows whose key survives
-        /// keep their identity, checkbox and overrides.
+        /// Reads and converts every input again, <see cref="Jobs"/> files at a time, with the result a one-thread scan gives:
+        /// files whose reader is bound to the scanning thread (the editor's Unity material reader, see
+        /// <see cref="ISourceConverter.ConvertsOnAnyThread"/>) are converted on it, the others on worker threads while it
+        /// waits. Rows whose key survives keep their identity, checkbox and overrides.
         /// </summary>
         public void Scan()
         {
@@ -84,7 +85,8 @@ namespace MaterialConverter.Workflow
             foreach (var input in m_Inputs) full.Add(m_Converter.GetFullPath(ProjectPaths.ToFull(input, ProjectRoot)));
             var planned = m_Converter.Plan(full, Options, RunDiagnostics);
             var sources = planned.ConvertAll(path => ProjectPaths.ToProject(path, ProjectRoot));
-            var converted = ParallelWork.Map(planned.Count, Jobs, i => m_Converter.Convert(planned[i], OptionsFor(sources[i])));
+            var converted = ParallelWork.Map(planned.Count, Jobs, i => m_Converter.Convert(planned[i], OptionsFor(sources[i])),
+                i => m_Converter.ConvertsOnAnyThread(planned[i]));
             m_Files.Clear();
             m_FileSources.Clear();
             for (var i = 0; i < planned.Count; i++)

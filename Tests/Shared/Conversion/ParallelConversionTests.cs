@@ -56,6 +56,42 @@ namespace MaterialConverter.Tests.Conversion
             Assert.That(visitedFour, Is.EqualTo(visitedOne));
         }
 
+        [Test]
+        public void GivenItemsBoundToTheCallersThread_WhenMappedOnFourJobs_ThenTheyRunOnItAndTheRestDoNotWait()
+        {
+            var caller = System.Threading.Thread.CurrentThread.ManagedThreadId;
+            var threads = ParallelWork.Map(40, 4, i => System.Threading.Thread.CurrentThread.ManagedThreadId, i => i % 10 != 3);
+            for (var i = 3; i < 40; i += 10) Assert.That(threads[i], Is.EqualTo(caller), "item " + i);
+            Assert.That(ParallelWork.Map(40, 4, i => i * i, i => i % 2 == 0), Is.EqualTo(Enumerable.Range(0, 40).Select(i => i * i)));
+        }
+
+        [Test]
+        public void GivenAThreadBoundUnityMaterialReader_WhenAPlanIsConvertedOnFourJobs_ThenItsFilesAreReadOnTheCallersThreadInPlanOrder()
+        {
+            var fileSystem = Library(6);
+            for (var i = 0; i < 5; i++) fileSystem.AddFile("/lib/m" + i + ".mat", "%YAML 1.1");
+            var reader = new ThreadBoundReader();
+            var runner = new ConversionRunner(new ConversionOptions(), fileSystem) { UnityMaterials = reader };
+            var plan = runner.Plan(new[] { "/lib" }, new DiagnosticBag());
+            var files = runner.ConvertAll(plan, 4).ToList();
+            Assert.That(files.Select(f => f.Path), Is.EqualTo(plan));
+            Assert.That(reader.Threads, Has.Count.EqualTo(5));
+            Assert.That(reader.Threads, Has.All.EqualTo(System.Threading.Thread.CurrentThread.ManagedThreadId));
+        }
+
+        private sealed class ThreadBoundReader : MaterialConverter.Readers.UnityMaterial.IUnityMaterialFileReader
+        {
+            public List<int> Threads { get; } = new List<int>();
+
+            public bool ReadsOnAnyThread => false;
+
+            public MaterialConverter.Readers.UnityMaterial.UnityMaterialFile Read(string path)
+            {
+                Threads.Add(System.Threading.Thread.CurrentThread.ManagedThreadId);
+                return new MaterialConverter.Readers.UnityMaterial.UnityMaterialFile(path);
+            }
+        }
+
         [TestCase(7)]
         [TestCase(1)]
         [TestCase(0)]

@@ -53,6 +53,33 @@ namespace MaterialConverter.Tests.Workflow
         }
 
         [Test]
+        public void GivenAThreadBoundUnityMaterialReader_WhenScannedOnFourJobs_ThenItsFilesAreReadOnTheScanningThread()
+        {
+            var fixture = new WorkflowFixture();
+            for (var i = 0; i < 4; i++) fixture.FileSystem.AddFile(WorkflowFixture.Root + "/Assets/Materials/m" + i + ".mat", "%YAML 1.1");
+            var reader = new ThreadBoundReader();
+            var session = new ConverterSession(new RunnerSourceConverter(fixture.FileSystem, null, reader), WorkflowFixture.Root) { Jobs = 4 };
+            session.AddInputs(new[] { "Assets" });
+            session.Scan();
+            Assert.That(reader.Threads, Has.Count.EqualTo(4));
+            Assert.That(reader.Threads, Has.All.EqualTo(System.Threading.Thread.CurrentThread.ManagedThreadId));
+            Assert.That(session.Files.Count, Is.EqualTo(2 + 4), "the two models and the four .mat files, in plan order");
+        }
+
+        private sealed class ThreadBoundReader : MaterialConverter.Readers.UnityMaterial.IUnityMaterialFileReader
+        {
+            public System.Collections.Generic.List<int> Threads { get; } = new System.Collections.Generic.List<int>();
+
+            public bool ReadsOnAnyThread => false;
+
+            public MaterialConverter.Readers.UnityMaterial.UnityMaterialFile Read(string path)
+            {
+                Threads.Add(System.Threading.Thread.CurrentThread.ManagedThreadId);
+                return new MaterialConverter.Readers.UnityMaterial.UnityMaterialFile(path);
+            }
+        }
+
+        [Test]
         public void GivenAMissingTexture_WhenScanned_ThenTheItemIsLostWithoutAskingForReview()
         {
             var fixture = new WorkflowFixture();
