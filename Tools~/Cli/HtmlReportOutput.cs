@@ -34,12 +34,21 @@ namespace MaterialConverter.Cli
         /// <summary>The report at <paramref name="path"/> (relative to the output folder, or absolute inside it), or null with why not.</summary>
         public static HtmlReportOutput? Create(OutputManifest manifest, string root, string path, bool force, out Diagnostic? problem)
         {
-            var relative = PreviewOutput.ReportPath(root, path);
+            var relative = RelativePath(root, path);
             problem = relative == null
                 ? new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(path),
                     "the HTML report must be written inside the output folder", "not written; give a name such as report.html")
                 : null;
             return relative == null ? null : new HtmlReportOutput(manifest, relative, force);
+        }
+
+        /// <summary>The report's path relative to the output folder (forward slashes), or null when it would leave it.</summary>
+        private static string? RelativePath(string root, string path)
+        {
+            var relative = System.IO.Path.IsPathRooted(path) ? System.IO.Path.GetRelativePath(root, path) : path;
+            relative = relative.Replace('\\', '/');
+            if (relative.StartsWith("../", System.StringComparison.Ordinal) || relative == ".." || System.IO.Path.IsPathRooted(relative)) return null;
+            return relative;
         }
 
         /// <summary>Where the previews put their swatches.</summary>

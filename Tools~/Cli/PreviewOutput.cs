@@ -1,5 +1,4 @@
 using System.Collections.Generic;
-using System.IO;
 using MaterialConverter.Model.Options;
 using MaterialConverter.Pipeline;
 using MaterialConverter.Preview;
@@ -53,15 +52,6 @@ namespace MaterialConverter.Cli
             var preview = material.AddPreview((ITextureSource?)recorder ?? m_Textures, m_Settings);
             preview.DropPixels(m_Store);
             if (key != null) m_Cache!.Put(key, preview, recorder!.Paths);
-        }
-
-        /// <summary>The report's path relative to the output folder (forward slashes), or null when it would leave it.</summary>
-        public static string? ReportPath(string root, string path)
-        {
-            var relative = Path.IsPathRooted(path) ? Path.GetRelativePath(root, path) : path;
-            relative = relative.Replace('\\', '/');
-            if (relative.StartsWith("../", System.StringComparison.Ordinal) || relative == ".." || Path.IsPathRooted(relative)) return null;
-            return relative;
         }
 
         /// <summary>A drawn swatch's PNG into the cache and the report, under the one content name both use.</summary>
