@@ -5,11 +5,14 @@ namespace MaterialConverter.Preview
     /// <summary>
     /// Builds a <see cref="TextureImage"/> from 8-bit RGBA rows as a decoder produces them, top row first, box-filtering
     /// each block of <see cref="Factor"/> x <see cref="Factor"/> pixels as the rows arrive: a decoder that streams its rows
-    /// here never holds the full-size image, only the reduced one and one row of sums.
+    /// here never holds the full-size image, only the reduced one and one row of sums. A side shorter than the factor (a
+    /// 1 x 4096 gradient strip) is one block wide on that side.
     /// </summary>
     public sealed class TextureImageBuilder
     {
         private readonly int m_Width, m_Height;
+        private readonly int m_BlockWidth, m_BlockHeight;
+        private readonly uint m_BlockPixels;
         private readonly uint[] m_Sums;
         private readonly byte[] m_Reduced;
         private int m_Row;
@@ -21,8 +24,11 @@ namespace MaterialConverter.Preview
             m_Width = width;
             m_Height = height;
             Factor = TextureImage.ReductionFactor(width, height, texelsNeeded);
-            Width = Math.Max(1, width / Factor);
-            Height = Math.Max(1, height / Factor);
+            m_BlockWidth = Math.Min(Factor, width);
+            m_BlockHeight = Math.Min(Factor, height);
+            m_BlockPixels = (uint)(m_BlockWidth * m_BlockHeight);
+            Width = width / m_BlockWidth;
+            Height = height / m_BlockHeight;
             m_Sums = new uint[Width * 4];
             m_Reduced = new byte[Width * Height * 4];
         }
@@ -40,7 +46,7 @@ namespace MaterialConverter.Preview
         public void AddRow(byte[] rgba, int offset)
         {
             if (m_Row >= m_Height) throw new InvalidOperationException("The image has only " + m_Height + " rows.");
-            var y = m_Row++ / Factor;
+            var y = m_Row++ / m_BlockHeight;
             if (y >= Height) return;
             var sums = m_Sums;
             if (Factor == 1)
@@ -48,9 +54,9 @@ namespace MaterialConverter.Preview
             else
                 for (var x = 0; x < Width; x++)
                 {
-                    var p = offset + x * Factor * 4;
+                    var p = offset + x * m_BlockWidth * 4;
                     uint r = 0, g = 0, b = 0, a = 0;
-                    for (var end = p + Factor * 4; p < end; p += 4)
+                    for (var end = p + m_BlockWidth * 4; p < end; p += 4)
                     {
                         r += rgba[p];
                         g += rgba[p + 1];
@@ -62,29 +68,20 @@ namespace MaterialConverter.Preview
                     sums[x * 4 + 2] += b;
                     sums[x * 4 + 3] += a;
                 }
-            if (m_Row % Factor != 0) return;
-            // Factor is a power of two, so the block's pixel count is too: the mean, rounded, is a shift.
-            var shift = 2 * Log2(Factor);
-            var half = (1u << shift) >> 1;
+            if (m_Row % m_BlockHeight != 0) return;
+            var half = m_BlockPixels / 2;
             var row = y * Width * 4;
             for (var i = 0; i < sums.Length; i++)
             {
-                m_Reduced[row + i] = (byte)((sums[i] + half) >> shift);
+                m_Reduced[row + i] = (byte)((sums[i] + half) / m_BlockPixels);
                 sums[i] = 0;
             }
-        }
-
-        private static int Log2(int powerOfTwo)
-        {
-            var log = 0;
-            while ((1 << log) < powerOfTwo) log++;
-            return log;
         }
 
         /// <summary>The reduced image; every row must have been added.</summary>
         public TextureImage Build()
         {
-            if (m_Row < Height * Factor) throw new InvalidOperationException("Only " + m_Row + " of " + m_Height + " rows were added.");
+            if (m_Row < Height * m_BlockHeight) throw new InvalidOperationException("Only " + m_Row + " of " + m_Height + " rows were added.");
             return TextureImage.FromReducedBytes(Width, Height, m_Reduced);
         }
     }

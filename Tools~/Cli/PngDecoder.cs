@@ -71,7 +71,8 @@ namespace MaterialConverter.Cli
                 image = Rows(zlib, width, height, depth, colour, palette, transparency, texelsNeeded);
                 return Outcome.Decoded;
             }
-            catch (Exception e) when (e is InvalidDataException || e is EndOfStreamException)
+            // Damaged data surfaces as InvalidDataException, or as an IOException (EndOfStreamException, native zlib's ZLibException).
+            catch (Exception e) when (e is InvalidDataException || e is IOException)
             {
                 return Fail("its image data is damaged (" + e.Message.TrimEnd('.') + ")", out problem);
             }

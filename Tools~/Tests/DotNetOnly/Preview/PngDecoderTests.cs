@@ -76,6 +76,46 @@ namespace MaterialConverter.Tests.Preview
             Assert.That(problem, Does.Contain("chunk").Or.Contain("damaged").Or.Contain("ends"));
         }
 
+        [TestCase(1, 4096)]
+        [TestCase(4096, 1)]
+        [TestCase(3, 3000)]
+        public void GivenAStripNarrowerThanTheReduction_WhenDecoded_ThenItIsOneBlockWideOnItsShortSide(int width, int height)
+        {
+            var samples = new byte[width * height * 3];
+            for (var i = 0; i < samples.Length; i++) samples[i] = (byte)(i / 3 % 256);
+            var png = TestPng.Encode(width, height, 2, samples);
+
+            Assert.That(PngDecoder.Decode(png, 8, long.MaxValue, out var image, out var problem), Is.EqualTo(PngDecoder.Outcome.Decoded), problem);
+            var full = TextureImage.FromRgba8(width, height, ImageResult.FromMemory(png, ColorComponents.RedGreenBlueAlpha).Data, 8);
+            Assert.That((image!.Width, image.Height), Is.EqualTo((full.Width, full.Height)), "the streamed reduction and the in-memory one agree");
+            Assert.That(Math.Min(image.Width, image.Height), Is.EqualTo(1), "the short side is one block");
+            Assert.That(Math.Max(image.Width, image.Height), Is.LessThanOrEqualTo(TextureImage.MaxSize));
+        }
+
+        [Test]
+        public void GivenMutatedPngs_WhenDecoded_ThenEachIsDecodedLeftToStbOrRefusedWithAReasonAndNoneThrows()
+        {
+            // Deterministic corruption of every filter type and colour layout: header fields, chunk lengths, the zlib stream,
+            // filter bytes. A texture on disk can be any of these; the decoder must say so, never throw.
+            var random = new Random(20261218);
+            var outcomes = new int[3];
+            foreach (var colourType in new[] { 0, 2, 4, 6 })
+            {
+                var original = TestPng.Encode(24, 17, colourType, Samples(24, 17, new[] { 1, 0, 3, 0, 2, 0, 4 }[colourType], colourType), row => row % 5);
+                for (var round = 0; round < 400; round++)
+                {
+                    var png = (byte[])original.Clone();
+                    for (var k = 0; k < 1 + round % 6; k++) png[8 + random.Next(png.Length - 8)] = (byte)random.Next(256);
+                    if (round % 7 == 0) png = png.Take(8 + random.Next(png.Length - 8)).ToArray();
+                    var outcome = PngDecoder.Decode(png, random.Next(2) == 0 ? 0 : 8, 1 << 20, out var image, out var problem);
+                    outcomes[(int)outcome]++;
+                    if (outcome == PngDecoder.Outcome.Failed) Assert.That(problem, Is.Not.Null.And.Not.Empty, "a refusal says why");
+                    else if (outcome == PngDecoder.Outcome.Decoded) Assert.That(image, Is.Not.Null);
+                }
+            }
+            Assert.That(outcomes[(int)PngDecoder.Outcome.Failed], Is.GreaterThan(0), "some mutations are refused");
+        }
+
         [Test]
         public void GivenAPngLargerThanTheLimit_ThenItIsRefusedBeforeDecoding()
         {
