@@ -74,43 +74,24 @@ namespace MaterialConverter.Cli
         /// </summary>
         public Diagnostic? Write(string relative, byte[] bytes, bool force, string source = "", string material = "")
         {
-            var target = Path.GetFullPath(Path.Combine(m_Root, relative));
-            if (!target.StartsWith(Path.GetFullPath(m_Root) + Path.DirectorySeparatorChar, StringComparison.Ordinal))
-                return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(relative), "the output path leaves the output folder", "not written");
+            var target = TargetOf(relative, out var outside);
+            if (outside != null) return outside;
             try
             {
                 var hash = ContentHash.Of(bytes);
-                var current = File.Exists(target) ? ContentHash.Of(File.ReadAllBytes(target)) : null;
-                WriteAction action;
-                lock (m_Manifest)
-                {
-                    action = m_Manifest.Classify(relative, current, hash);
-                    m_Written.Add(relative);
-                }
-                if (!force && (action == WriteAction.SkipEdited || action == WriteAction.SkipForeign))
-                    return new Diagnostic(Severity.Error, ConversionCodes.OutputExists, new SourceLocation(target),
-                        action == WriteAction.SkipEdited ? "the file was edited since matconv wrote it" : "the file exists and matconv did not write it",
-                        "left it unchanged; pass --force to overwrite");
+                var refused = Classify(relative, target, hash, force, out var action);
+                if (refused != null) return refused;
                 if (action != WriteAction.Unchanged)
                 {
                     Directory.CreateDirectory(Path.GetDirectoryName(target)!);
                     AtomicFile.Write(target, bytes);
                 }
-                var entry = new ManifestEntry
-                {
-                    Path = relative,
-                    Kind = KindOf(relative),
-                    Source = source,
-                    Material = material,
-                    Hash = hash,
-                    WrittenUtc = DateTime.UtcNow.ToString("o", System.Globalization.CultureInfo.InvariantCulture),
-                };
-                lock (m_Manifest) m_Manifest.Record(entry);
+                Record(relative, hash, source, material);
                 return null;
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
             {
-                return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(target), "could not write: " + e.Message, "any previous file is unchanged");
+                return WriteFailed(target, e);
             }
         }
 
@@ -121,9 +102,8 @@ namespace MaterialConverter.Cli
         /// </summary>
         public Diagnostic? Write(string relative, Action<Stream> write, bool force)
         {
-            var target = Path.GetFullPath(Path.Combine(m_Root, relative));
-            if (!target.StartsWith(Path.GetFullPath(m_Root) + Path.DirectorySeparatorChar, StringComparison.Ordinal))
-                return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(relative), "the output path leaves the output folder", "not written");
+            var target = TargetOf(relative, out var outside);
+            if (outside != null) return outside;
             var temporary = Path.Combine(Path.GetDirectoryName(target)!, "." + Path.GetFileName(target) + "." + Guid.NewGuid().ToString("N") + ".tmp");
             try
             {
@@ -135,37 +115,62 @@ namespace MaterialConverter.Cli
                 }
                 string hash;
                 using (var file = File.OpenRead(temporary)) hash = ContentHash.Of(file);
-                WriteAction action;
-                lock (m_Manifest)
-                {
-                    var current = File.Exists(target) ? HashOf(target) : null;
-                    action = m_Manifest.Classify(relative, current, hash);
-                    m_Written.Add(relative);
-                }
-                if (!force && (action == WriteAction.SkipEdited || action == WriteAction.SkipForeign))
-                    return new Diagnostic(Severity.Error, ConversionCodes.OutputExists, new SourceLocation(target),
-                        action == WriteAction.SkipEdited ? "the file was edited since matconv wrote it" : "the file exists and matconv did not write it",
-                        "left it unchanged; pass --force to overwrite");
+                var refused = Classify(relative, target, hash, force, out var action);
+                if (refused != null) return refused;
                 if (action != WriteAction.Unchanged) File.Move(temporary, target, true);
-                var entry = new ManifestEntry
-                {
-                    Path = relative,
-                    Kind = KindOf(relative),
-                    Hash = hash,
-                    WrittenUtc = DateTime.UtcNow.ToString("o", System.Globalization.CultureInfo.InvariantCulture),
-                };
-                lock (m_Manifest) m_Manifest.Record(entry);
+                Record(relative, hash, "", "");
                 return null;
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
             {
-                return new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(target), "could not write: " + e.Message, "any previous file is unchanged");
+                return WriteFailed(target, e);
             }
             finally
             {
                 if (File.Exists(temporary)) File.Delete(temporary);
             }
         }
+
+        /// <summary>The full path of <paramref name="relative"/> inside the output folder; <paramref name="outside"/> says when it would leave it.</summary>
+        private string TargetOf(string relative, out Diagnostic? outside)
+        {
+            var target = Path.GetFullPath(Path.Combine(m_Root, relative));
+            outside = target.StartsWith(Path.GetFullPath(m_Root) + Path.DirectorySeparatorChar, StringComparison.Ordinal) ? null
+                : new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(relative), "the output path leaves the output folder", "not written");
+            return target;
+        }
+
+        /// <summary>What writing <paramref name="hash"/> at the target does, noted as written this run; the refusal of a file the user edited or matconv did not write, unless forced.</summary>
+        private Diagnostic? Classify(string relative, string target, string hash, bool force, out WriteAction action)
+        {
+            var current = File.Exists(target) ? HashOf(target) : null;
+            lock (m_Manifest)
+            {
+                action = m_Manifest.Classify(relative, current, hash);
+                m_Written.Add(relative);
+            }
+            if (force || (action != WriteAction.SkipEdited && action != WriteAction.SkipForeign)) return null;
+            return new Diagnostic(Severity.Error, ConversionCodes.OutputExists, new SourceLocation(target),
+                action == WriteAction.SkipEdited ? "the file was edited since matconv wrote it" : "the file exists and matconv did not write it",
+                "left it unchanged; pass --force to overwrite");
+        }
+
+        private void Record(string relative, string hash, string source, string material)
+        {
+            var entry = new ManifestEntry
+            {
+                Path = relative,
+                Kind = KindOf(relative),
+                Source = source,
+                Material = material,
+                Hash = hash,
+                WrittenUtc = DateTime.UtcNow.ToString("o", System.Globalization.CultureInfo.InvariantCulture),
+            };
+            lock (m_Manifest) m_Manifest.Record(entry);
+        }
+
+        private static Diagnostic WriteFailed(string target, Exception e)
+            => new Diagnostic(Severity.Error, ConversionCodes.OutputFailed, new SourceLocation(target), "could not write: " + e.Message, "any previous file is unchanged");
 
         private static string HashOf(string path)
         {
