@@ -314,6 +314,21 @@ namespace MaterialConverter.Interpretation.Fbx
         }
 
         /// <summary>
+        /// A displacement map switched on by <paramref name="on"/> (3ds Max's Physical and OpenPBR materials): its amount is in
+        /// scene units, which the file does not relate to metres, so Octane's default amount is scaled by it (reported).
+        /// </summary>
+        public void Displacement(string map, string on, string amountName)
+        {
+            var displacement = MapIfOn(map, on);
+            if (displacement == null) return;
+            var amount = Scalar(amountName) ?? 1f;
+            Surface.Displacement = new DisplacementInput(Reference(displacement, ColorSpace.Linear), HeightScales.Displacement * amount, 0,
+                new ValueOrigin(displacement.Slot + " x " + amountName, displacement.Location));
+            Diagnostics.Add(Severity.Approximated, FbxInterpretationCodes.DisplacementScaleAssumed, displacement.Location,
+                amountName + " " + Format(amount) + " is in scene units.", "used " + Format(HeightScales.Displacement * amount) + " m (Octane's default amount x the value), mid level 0");
+        }
+
+        /// <summary>
         /// A bump-style slot: a normal map by name (<see cref="NormalMapNames"/>) goes to the normal pin, or is not used when
         /// the material has one already (both reported); anything else is a height map for bump with <paramref name="height"/>
         /// metres per unit.

@@ -105,14 +105,7 @@ namespace MaterialConverter.Interpretation.Fbx
                 var amount = v.Scalar("bump_map_amt") ?? 1f;
                 v.BumpOrNormal(bump, amount, HeightScales.Bump * amount, "bump_map_amt " + FbxMaterialView.Format(amount));
             }
-            var displacement = v.MapIfOn("displacement_map", "displacement_map_on");
-            if (displacement != null)
-            {
-                var amount = v.Scalar("displacement_map_amt") ?? 1f;
-                s.Displacement = new DisplacementInput(v.Reference(displacement, ColorSpace.Linear), HeightScales.Displacement * amount, 0, new ValueOrigin(displacement.Slot + " x displacement_map_amt", displacement.Location));
-                v.Diagnostics.Add(Severity.Approximated, FbxInterpretationCodes.DisplacementScaleAssumed, displacement.Location,
-                    "displacement_map_amt " + FbxMaterialView.Format(amount) + " is in scene units.", "used " + FbxMaterialView.Format(HeightScales.Displacement * amount) + " m (Octane's default amount x the value), mid level 0");
-            }
+            v.Displacement("displacement_map", "displacement_map_on", "displacement_map_amt");
             v.Lost("base_diffuse_roughness", 0, "Oren-Nayar diffuse roughness has no pin");
         }
 
