@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using MaterialConverter.Model.Diagnostics;
 using MaterialConverter.Model.Source;
 using MaterialConverter.Model.Surface;
+using MaterialConverter.Octane.Building;
 using MaterialConverter.Octane.Catalogue;
 using MaterialConverter.Octane.Graph;
 
@@ -301,35 +302,13 @@ namespace MaterialConverter.Preview
             return LookupOf(scale[0], scale[1], rotation[2], translation[0], translation[1], where);
         }
 
-        /// <summary>
-        /// The inverse of the placement T(t) R(φ) S(s): uv' = S⁻¹ R(−φ) (uv − t). That is a scale-after-rotation, which the
-        /// swatch's rotate-after-scale lookup matches exactly when the scales are equal or φ is a multiple of 90°; otherwise
-        /// the scales are kept on their own axes and the shear Octane renders is noted, not drawn.
-        /// </summary>
+        /// <summary>The placement's lookup (<see cref="UvPlacement.LookupOf"/>); the shear Octane renders where it is not exact is noted, not drawn.</summary>
         private UvTransform LookupOf(float scaleU, float scaleV, float rotationDegrees, float translateU, float translateV, string where)
         {
-            var iu = 1 / NonZero(scaleU);
-            var iv = 1 / NonZero(scaleV);
-            var phi = rotationDegrees * Math.PI / 180;
-            double cos = Math.Cos(phi), sin = Math.Sin(phi);
-            // S⁻¹ R(−φ) by rows: (cos/su, sin/su) and (−sin/sv, cos/sv); the offset is the lookup of the origin, −S⁻¹ R(−φ) t.
-            var offsetU = -(cos * iu * translateU + sin * iu * translateV);
-            var offsetV = -(-sin * iv * translateU + cos * iv * translateV);
-            double lookupU = iu, lookupV = iv;
-            if (Math.Abs(sin * cos * (iu - iv)) <= 1e-9 * (Math.Abs(iu) + Math.Abs(iv)))
-            {
-                lookupU = cos * cos * iu + sin * sin * iv;
-                lookupV = sin * sin * iu + cos * cos * iv;
-            }
-            else
-            {
-                Note(where + ": a rotated placement with unequal scales shears in Octane; drawn without the shear");
-            }
-            return new UvTransform((float)lookupU, (float)lookupV, (float)offsetU, (float)offsetV, -rotationDegrees);
+            var lookup = UvPlacement.LookupOf(scaleU, scaleV, rotationDegrees, translateU, translateV, out var exact);
+            if (!exact) Note(where + ": a rotated placement with unequal scales shears in Octane; drawn without the shear");
+            return lookup;
         }
-
-        /// <summary>A scale of 0 would sample one texel everywhere; the builder writes none, a hand-made graph is kept finite.</summary>
-        private static double NonZero(float scale) => Math.Abs(scale) >= 1e-6 ? scale : scale < 0 ? -1e-6 : 1e-6;
 
         /// <summary>Mesh UV projection's 1-based UV set as the 0-based set the swatch notes; any other projection is noted and drawn as UV set 1.</summary>
         private int UvSet(OctaneNode image, string where)

@@ -16,7 +16,7 @@ namespace MaterialConverter.Octane.Building
     /// a multiple of 90° (or a mirrored tiling whose scales differ only in sign). Otherwise (a rotated, unevenly scaled tiling)
     /// the rotation and scale are kept in the other order, which shears slightly, and <see cref="IsExact"/> is false.
     /// </remarks>
-    internal readonly struct UvPlacement
+    public readonly struct UvPlacement
     {
         /// <summary>A scale of 0 samples one texel everywhere; its placement is this large instead of infinite.</summary>
         private const double k_SmallestScale = 1e-6;
@@ -63,6 +63,27 @@ namespace MaterialConverter.Octane.Building
                 return new UvPlacement(Math.Sqrt(ax * ax + ay * ay), -Math.Sin(phi) * bx + Math.Cos(phi) * by, phi * 180 / Math.PI, tu, tv, true);
             }
             return new UvPlacement(iu, iv, -lookup.RotationDegrees, tu, tv, false);
+        }
+
+        /// <summary>
+        /// The lookup a placement T(t) R(φ) S(s) samples with, its inverse: uv' = S⁻¹ R(−φ) (uv − t), the preview's way back
+        /// from a graph. That is a scale-after-rotation, which a rotate-after-scale <see cref="UvTransform"/> matches exactly
+        /// (<paramref name="isExact"/>) when the scales are equal or φ is a multiple of 90°; otherwise the scales stay on
+        /// their own axes, without the shear.
+        /// </summary>
+        public static UvTransform LookupOf(float scaleU, float scaleV, float rotationDegrees, float translateU, float translateV, out bool isExact)
+        {
+            var iu = 1 / NonZero(scaleU);
+            var iv = 1 / NonZero(scaleV);
+            var phi = rotationDegrees * Math.PI / 180;
+            double cos = Math.Cos(phi), sin = Math.Sin(phi);
+            // S⁻¹ R(−φ) by rows: (cos/su, sin/su) and (−sin/sv, cos/sv); the offset is the lookup of the origin, −S⁻¹ R(−φ) t.
+            var offsetU = -(cos * iu * translateU + sin * iu * translateV);
+            var offsetV = -(-sin * iv * translateU + cos * iv * translateV);
+            isExact = Math.Abs(sin * cos * (iu - iv)) <= k_Tolerance * (Math.Abs(iu) + Math.Abs(iv));
+            var lookupU = isExact ? cos * cos * iu + sin * sin * iv : iu;
+            var lookupV = isExact ? sin * sin * iu + cos * cos * iv : iv;
+            return new UvTransform((float)lookupU, (float)lookupV, (float)offsetU, (float)offsetV, -rotationDegrees);
         }
 
         private static double NonZero(float scale)
