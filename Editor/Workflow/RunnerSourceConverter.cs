@@ -14,6 +14,7 @@ namespace MaterialConverter.Workflow
     public sealed class RunnerSourceConverter : ISourceConverter
     {
         private readonly IFileSystem m_FileSystem;
+        private ConversionRunner? m_ThreadRule;
 
         /// <param name="fileSystem">Where files are read; the physical one by default.</param>
         /// <param name="fbxReader">How FBX files are read; null for the built-in reader (see <see cref="FbxMaterialReaders"/>).</param>
@@ -42,7 +43,9 @@ namespace MaterialConverter.Workflow
             return runner.Convert(path);
         }
 
-        public bool ConvertsOnAnyThread(string path) => new ConversionRunner(new ConversionOptions(), m_FileSystem) { UnityMaterials = UnityMaterials }.ConvertsOnAnyThread(path);
+        /// <summary>Asked once per planned file; the answer depends only on the readers, so one runner answers every call.</summary>
+        public bool ConvertsOnAnyThread(string path)
+            => (m_ThreadRule ??= new ConversionRunner(new ConversionOptions(), m_FileSystem) { UnityMaterials = UnityMaterials }).ConvertsOnAnyThread(path);
 
         public string GetFullPath(string path) => m_FileSystem.GetFullPath(path);
     }
