@@ -13,10 +13,10 @@ namespace MaterialConverter.Preview
     public sealed class CachingTextureSource : ITextureSource
     {
         /// <summary>
-        /// The default budget: some 250 maps of 512 pixels or more, each reduced for a 128-pixel swatch (256 x 256 bytes and
-        /// the float level it is sampled at, 1.3 MB; a bump map's slopes 1 MB more).
+        /// The default budget: some 500 maps of 512 pixels or more, each reduced for a 128-pixel swatch to 256 x 256 bytes
+        /// (256 KB, sampled as they are; a tiled map's coarser float levels a third as much again).
         /// </summary>
-        public const long DefaultBudgetBytes = 384L << 20;
+        public const long DefaultBudgetBytes = 128L << 20;
 
         private readonly ITextureSource m_Inner;
         private readonly long m_Budget;

@@ -60,7 +60,7 @@ namespace MaterialConverter.Preview
             Check(width, height, rgba.Length, 4);
             var builder = new TextureImageBuilder(width, height, texelsNeeded);
             if (builder.Factor == 1) return new TextureImage(width, height, rgba, null, false, false);
-            for (var y = 0; y < height; y++) builder.AddRow(rgba, y * width * 4);
+            for (var y = 0; y < height; y++) builder.AddRow(rgba.AsSpan(y * width * 4, width * 4));
             return builder.Build();
         }
 
@@ -137,17 +137,13 @@ namespace MaterialConverter.Preview
                 if (linear && m_LinearLevel != null) return m_LinearLevel;
                 if (!linear && m_Level != null) return m_Level;
                 var decode = linear && !IsLinear;
-                var texels = new System.Numerics.Vector4[Width * Height];
+                TexelLevel level;
                 if (m_Bytes != null)
-                {
                     // A table per space: the colour channels decoded (or scaled) once per code, alpha always scaled.
-                    var colour = decode ? s_SrgbToLinear : s_Scaled;
-                    var b = m_Bytes;
-                    for (int i = 0, p = 0; i < texels.Length; i++, p += 4)
-                        texels[i] = new System.Numerics.Vector4(colour[b[p]], colour[b[p + 1]], colour[b[p + 2]], s_Scaled[b[p + 3]]);
-                }
+                    level = new TexelLevel(Width, Height, m_Bytes, decode ? s_SrgbToLinear : s_Scaled, s_Scaled);
                 else
                 {
+                    var texels = new System.Numerics.Vector4[Width * Height];
                     var p = m_Floats!;
                     for (var i = 0; i < texels.Length; i++)
                     {
@@ -160,8 +156,8 @@ namespace MaterialConverter.Preview
                         }
                         texels[i] = new System.Numerics.Vector4(r, g, bl, p[i * 4 + 3]);
                     }
+                    level = new TexelLevel(Width, Height, texels);
                 }
-                var level = new TexelLevel(Width, Height, texels);
                 if (linear) m_LinearLevel = level;
                 else m_Level = level;
                 return level;

@@ -3,33 +3,42 @@ using System;
 namespace MaterialConverter.Preview
 {
     /// <summary>
-    /// Builds a <see cref="TextureImage"/> from 8-bit RGBA rows as a decoder produces them, top row first, box-filtering
-    /// each block of <see cref="Factor"/> x <see cref="Factor"/> pixels as the rows arrive: a decoder that streams its rows
-    /// here never holds the full-size image, only the reduced one and one row of sums. A side shorter than the factor (a
-    /// 1 x 4096 gradient strip) is one block wide on that side.
+    /// Builds a <see cref="TextureImage"/> from 8-bit rows as a decoder produces them, top row first, in the layout the file
+    /// stores (grey, grey + alpha, RGB or RGBA), box-filtering each block of <see cref="Factor"/> x <see cref="Factor"/>
+    /// pixels as the rows arrive: a decoder that streams its rows here never holds the full-size image, nor an RGBA copy of
+    /// a row, only the reduced image and one row of column sums. Each row is added to the column sums byte by byte, whatever
+    /// its layout; the sums are folded into texels once per block of rows. A side shorter than the factor (a 1 x 4096
+    /// gradient strip) is one block wide on that side.
     /// </summary>
     public sealed class TextureImageBuilder
     {
-        private readonly int m_Width, m_Height;
+        private readonly int m_Height;
+        private readonly int m_Channels;
         private readonly int m_BlockWidth, m_BlockHeight;
         private readonly uint m_BlockPixels;
-        private readonly uint[] m_Sums;
+        /// <summary>log2 of <see cref="m_BlockPixels"/> when it is a power of two, else -1.</summary>
+        private readonly int m_BlockShift;
+        /// <summary>The sum down the current block of rows of every byte of the columns kept (those of whole blocks).</summary>
+        private readonly uint[] m_Columns;
         private readonly byte[] m_Reduced;
         private int m_Row;
 
         /// <param name="texelsNeeded">The texels each side must keep (<see cref="SwatchOptions.TexelsNeeded"/>); 0 reduces only to <see cref="TextureImage.MaxSize"/>.</param>
-        public TextureImageBuilder(int width, int height, int texelsNeeded)
+        /// <param name="channels">The rows' layout: 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA); grey stands for all three colours, a missing alpha is opaque.</param>
+        public TextureImageBuilder(int width, int height, int texelsNeeded, int channels = 4)
         {
             if (width <= 0 || height <= 0) throw new ArgumentException("An image has at least one pixel.");
-            m_Width = width;
+            if (channels < 1 || channels > 4) throw new ArgumentOutOfRangeException(nameof(channels), "A row has 1 to 4 channels.");
             m_Height = height;
+            m_Channels = channels;
             Factor = TextureImage.ReductionFactor(width, height, texelsNeeded);
             m_BlockWidth = Math.Min(Factor, width);
             m_BlockHeight = Math.Min(Factor, height);
             m_BlockPixels = (uint)(m_BlockWidth * m_BlockHeight);
+            m_BlockShift = (m_BlockPixels & (m_BlockPixels - 1)) == 0 ? Log2(m_BlockPixels) : -1;
             Width = width / m_BlockWidth;
             Height = height / m_BlockHeight;
-            m_Sums = new uint[Width * 4];
+            m_Columns = new uint[Width * m_BlockWidth * channels];
             m_Reduced = new byte[Width * Height * 4];
         }
 
@@ -40,42 +49,101 @@ namespace MaterialConverter.Preview
         public int Height { get; }
 
         /// <summary>
-        /// Adds the next row: <c>width x 4</c> bytes of <paramref name="rgba"/> from <paramref name="offset"/>. Rows and
-        /// columns beyond the last whole block are dropped, as a whole-factor reduction does.
+        /// Adds the next row: at least width x channels bytes of <paramref name="row"/>. Rows and columns beyond the last
+        /// whole block are dropped, as a whole-factor reduction does.
         /// </summary>
-        public void AddRow(byte[] rgba, int offset)
+        public void AddRow(ReadOnlySpan<byte> row)
         {
+            var columns = m_Columns;
+            if (row.Length < columns.Length) throw new ArgumentException("The row holds fewer than the image's width x " + m_Channels + " bytes.");
             if (m_Row >= m_Height) throw new InvalidOperationException("The image has only " + m_Height + " rows.");
             var y = m_Row++ / m_BlockHeight;
             if (y >= Height) return;
-            var sums = m_Sums;
-            if (Factor == 1)
-                for (var i = 0; i < sums.Length; i++) sums[i] = rgba[offset + i];
-            else
-                for (var x = 0; x < Width; x++)
-                {
-                    var p = offset + x * m_BlockWidth * 4;
-                    uint r = 0, g = 0, b = 0, a = 0;
-                    for (var end = p + m_BlockWidth * 4; p < end; p += 4)
-                    {
-                        r += rgba[p];
-                        g += rgba[p + 1];
-                        b += rgba[p + 2];
-                        a += rgba[p + 3];
-                    }
-                    sums[x * 4] += r;
-                    sums[x * 4 + 1] += g;
-                    sums[x * 4 + 2] += b;
-                    sums[x * 4 + 3] += a;
-                }
+            row = row.Slice(0, columns.Length);
+            for (var i = 0; i < row.Length; i++) columns[i] += row[i];
             if (m_Row % m_BlockHeight != 0) return;
-            var half = m_BlockPixels / 2;
-            var row = y * Width * 4;
-            for (var i = 0; i < sums.Length; i++)
+            Fold(m_Reduced.AsSpan(y * Width * 4, Width * 4));
+            Array.Clear(columns, 0, columns.Length);
+        }
+
+        /// <summary>The column sums of one block of rows as a row of texels: each block's sum, rounded, over its pixels.</summary>
+        private void Fold(Span<byte> texels)
+        {
+            var columns = m_Columns;
+            var block = m_BlockWidth * m_Channels;
+            var opaque = Average(255u * m_BlockPixels);
+            // One loop per layout, so the channel count is a constant inside each.
+            switch (m_Channels)
             {
-                m_Reduced[row + i] = (byte)((sums[i] + half) / m_BlockPixels);
-                sums[i] = 0;
+                case 1:
+                    for (int x = 0, c = 0; x < Width; x++, c += block)
+                    {
+                        uint v = 0;
+                        for (var p = c; p < c + block; p++) v += columns[p];
+                        var grey = Average(v);
+                        Store(texels, x, grey, grey, grey, opaque);
+                    }
+                    return;
+                case 2:
+                    for (int x = 0, c = 0; x < Width; x++, c += block)
+                    {
+                        uint v = 0, a = 0;
+                        for (var p = c; p < c + block; p += 2)
+                        {
+                            v += columns[p];
+                            a += columns[p + 1];
+                        }
+                        var grey = Average(v);
+                        Store(texels, x, grey, grey, grey, Average(a));
+                    }
+                    return;
+                case 3:
+                    for (int x = 0, c = 0; x < Width; x++, c += block)
+                    {
+                        uint r = 0, g = 0, b = 0;
+                        for (var p = c; p < c + block; p += 3)
+                        {
+                            r += columns[p];
+                            g += columns[p + 1];
+                            b += columns[p + 2];
+                        }
+                        Store(texels, x, Average(r), Average(g), Average(b), opaque);
+                    }
+                    return;
+                default:
+                    for (int x = 0, c = 0; x < Width; x++, c += block)
+                    {
+                        uint r = 0, g = 0, b = 0, a = 0;
+                        for (var p = c; p < c + block; p += 4)
+                        {
+                            r += columns[p];
+                            g += columns[p + 1];
+                            b += columns[p + 2];
+                            a += columns[p + 3];
+                        }
+                        Store(texels, x, Average(r), Average(g), Average(b), Average(a));
+                    }
+                    return;
             }
+        }
+
+        private static void Store(Span<byte> texels, int x, byte r, byte g, byte b, byte a)
+        {
+            var texel = texels.Slice(x * 4, 4);
+            texel[3] = a;
+            texel[2] = b;
+            texel[1] = g;
+            texel[0] = r;
+        }
+
+        // A block of a power of two pixels (every block but a narrow strip's) divides by a shift.
+        private byte Average(uint sum) => (byte)(m_BlockShift >= 0 ? (sum + m_BlockPixels / 2) >> m_BlockShift : (sum + m_BlockPixels / 2) / m_BlockPixels);
+
+        private static int Log2(uint value)
+        {
+            var log = 0;
+            while ((value >>= 1) != 0) log++;
+            return log;
         }
 
         /// <summary>The reduced image; every row must have been added.</summary>

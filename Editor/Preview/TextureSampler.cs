@@ -16,8 +16,7 @@ namespace MaterialConverter.Preview
     {
         private readonly TextureImage m_Image;
         private readonly TexelLevel m_Level;
-        private readonly Vector4[] m_Texels;
-        private Vector4[]? m_Slopes;
+        private Vector2[]? m_Slopes;
         private readonly TextureChannel m_Channel;
         private readonly bool m_Invert;
         private readonly bool m_Clamp;
@@ -38,7 +37,6 @@ namespace MaterialConverter.Preview
             var level = m_Image.Level(reference.ColorSpace == ColorSpace.Srgb);
             while (level.Next is TexelLevel coarser && TexelsPerUvUnit(coarser, t, cos, sin) >= context.PixelsPerUvUnit) level = coarser;
             m_Level = level;
-            m_Texels = level.Texels;
             m_Width = level.Width;
             m_Height = level.Height;
             m_InvWidth = 1f / m_Width;
@@ -68,7 +66,7 @@ namespace MaterialConverter.Preview
         /// <summary>The image's colour after channel pick and invert (a scalar channel is repeated in RGB).</summary>
         public Vector3 Color(float u, float v)
         {
-            var c = Sample(m_Texels, u, v);
+            var c = Sample(u, v);
             Vector3 rgb;
             switch (m_Channel)
             {
@@ -85,17 +83,20 @@ namespace MaterialConverter.Preview
         /// <summary>The image as a scalar: the chosen channel, else the mean of RGB (what a greyscale image node reads).</summary>
         public float Scalar(float u, float v)
         {
-            var s = ScalarOf(Sample(m_Texels, u, v), m_Channel);
+            var s = ScalarOf(Sample(u, v), m_Channel);
             return m_Invert ? 1 - s : s;
         }
 
         /// <summary>
-        /// The gradient (d/du, d/dv) of <see cref="Scalar"/>, for bump mapping: one bilinear fetch from the image's slope
+        /// The gradient (d/du, d/dv) of <see cref="Scalar"/>, for bump mapping: one bilinear fetch from the level's slope
         /// map (see <see cref="TexelLevel.Slopes"/>) carried through the UV transform by the chain rule.
         /// </summary>
         public Vector2 Slope(float u, float v)
         {
-            var s = Sample(m_Slopes ?? (m_Slopes = m_Level.Slopes(m_Channel, m_Clamp)), u, v);
+            var slopes = m_Slopes ?? (m_Slopes = m_Level.Slopes(m_Channel, m_Clamp));
+            Locate(u, v, out var xa, out var xb, out var ya, out var yb, out var fx, out var fy);
+            var w = m_Width;
+            var s = Vector2.Lerp(Vector2.Lerp(slopes[ya * w + xa], slopes[ya * w + xb], fx), Vector2.Lerp(slopes[yb * w + xa], slopes[yb * w + xb], fx), fy);
             var gradient = new Vector2(s.X * m_XU + s.Y * m_YU, s.X * m_XV + s.Y * m_YV);
             return m_Invert ? -gradient : gradient;
         }
@@ -117,13 +118,24 @@ namespace MaterialConverter.Preview
         }
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        private Vector4 Sample(Vector4[] texels, float u, float v)
+        private Vector4 Sample(float u, float v)
+        {
+            Locate(u, v, out var xa, out var xb, out var ya, out var yb, out var fx, out var fy);
+            var w = m_Width;
+            return Blend(m_Level.Texel(ya * w + xa), m_Level.Texel(ya * w + xb), m_Level.Texel(yb * w + xa), m_Level.Texel(yb * w + xb), fx, fy);
+        }
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        private static Vector4 Blend(Vector4 topLeft, Vector4 topRight, Vector4 bottomLeft, Vector4 bottomRight, float fx, float fy)
+            => Vector4.Lerp(Vector4.Lerp(topLeft, topRight, fx), Vector4.Lerp(bottomLeft, bottomRight, fx), fy);
+
+        /// <summary>The four texels around (u, v) (columns a, b; rows a, b) and the fractions between them.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        private void Locate(float u, float v, out int xa, out int xb, out int ya, out int yb, out float fx, out float fy)
         {
             var x = u * m_XU + v * m_XV + m_X0;
             var y = u * m_YU + v * m_YV + m_Y0;
             int w = m_Width, h = m_Height;
-            int xa, xb, ya, yb;
-            float fx, fy;
             if (m_Clamp)
             {
                 var fx0 = MathF.Floor(x);
@@ -143,9 +155,6 @@ namespace MaterialConverter.Preview
                 xb = xa + 1 == w ? 0 : xa + 1;
                 yb = ya + 1 == h ? 0 : ya + 1;
             }
-            var top = Vector4.Lerp(texels[ya * w + xa], texels[ya * w + xb], fx);
-            var bottom = Vector4.Lerp(texels[yb * w + xa], texels[yb * w + xb], fx);
-            return Vector4.Lerp(top, bottom, fy);
         }
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)]

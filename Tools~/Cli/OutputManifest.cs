@@ -14,7 +14,9 @@ namespace MaterialConverter.Cli
     /// <c>.matconv-manifest.json</c> in the output folder: what matconv wrote there, with each file's SHA-256. A file may be
     /// replaced only when matconv wrote it and it is unchanged since; anything else — a user's file, or ours edited by
     /// hand — is left alone unless the user passes --force. Every write goes to a temporary file renamed over the target,
-    /// so a crash or cancel never leaves a partial file. Thread-safe: swatch files are written from the threads that draw them.
+    /// so a crash or cancel never leaves a partial file. Outputs are not flushed to the disk one by one (a run writes
+    /// thousands, and each flush costs more than the write; a run draws them again); the manifest, which vouches for them,
+    /// is: after a power cut a lost output reads as edited and is refused, with its reason, until a run with --force. Thread-safe: swatch files are written from the threads that draw them.
     /// </summary>
     public sealed class OutputManifest
     {
@@ -84,7 +86,7 @@ namespace MaterialConverter.Cli
                 if (action != WriteAction.Unchanged)
                 {
                     Directory.CreateDirectory(Path.GetDirectoryName(target)!);
-                    AtomicFile.Write(target, bytes);
+                    AtomicFile.Write(target, bytes, false);
                 }
                 Record(relative, hash, source, material);
                 return null;
@@ -111,7 +113,7 @@ namespace MaterialConverter.Cli
                 using (var file = new FileStream(temporary, FileMode.CreateNew, FileAccess.ReadWrite, FileShare.None))
                 {
                     write(file);
-                    file.Flush(true);
+                    file.Flush(false);
                 }
                 string hash;
                 using (var file = File.OpenRead(temporary)) hash = ContentHash.Of(file);

@@ -1,9 +1,14 @@
 using System;
+using System.Buffers;
 using System.Buffers.Binary;
 using System.Collections.Generic;
 using System.IO;
 using System.IO.Compression;
+using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
 using System.Runtime.Intrinsics;
+using System.Runtime.Intrinsics.Arm;
+using System.Runtime.Intrinsics.X86;
 using MaterialConverter.Preview;
 
 namespace MaterialConverter.Cli
@@ -11,8 +16,9 @@ namespace MaterialConverter.Cli
     /// <summary>
     /// Decodes a PNG (W3C PNG specification, 3rd edition: chunks, zlib stream, the five scanline filters) one scanline at
     /// a time straight into a <see cref="TextureImageBuilder"/>, which reduces it to what the swatch needs as the rows come:
-    /// the full-size image never exists, only two scanlines and the reduced image. Inflating goes through .NET's native
-    /// zlib, several times faster than a managed inflater. It covers what textures use (8 and 16 bits per channel, grey,
+    /// the full-size image never exists, only a few scanlines (pooled, so a run of a thousand maps does not allocate them a
+    /// thousand times) and the reduced image. Inflating goes through .NET's native zlib, several times faster than a
+    /// managed inflater. It covers what textures use (8 and 16 bits per channel, grey,
     /// grey + alpha, RGB, RGBA, 8-bit palette with tRNS, not interlaced); anything else is left to StbImageSharp.
     /// 16-bit samples keep their high byte, as StbImageSharp's 8-bit conversion does.
     /// </summary>
@@ -28,23 +34,29 @@ namespace MaterialConverter.Cli
 
         private static readonly byte[] s_Signature = { 137, 80, 78, 71, 13, 10, 26, 10 };
 
-        public static bool IsPng(byte[] bytes) => bytes.Length >= 8 && bytes.AsSpan(0, 8).SequenceEqual(s_Signature);
+        public static bool IsPng(ReadOnlySpan<byte> bytes) => bytes.Length >= 8 && bytes.Slice(0, 8).SequenceEqual(s_Signature);
 
         /// <summary>Decodes <paramref name="png"/>, reduced for <paramref name="texelsNeeded"/>; on failure <paramref name="problem"/> says why.</summary>
         public static Outcome Decode(byte[] png, int texelsNeeded, long maxPixels, out TextureImage? image, out string? problem)
+            => Decode(png, png.Length, texelsNeeded, maxPixels, out image, out problem);
+
+        /// <summary>Decodes the first <paramref name="fileLength"/> bytes of <paramref name="file"/> (a pooled buffer may be longer than its file).</summary>
+        public static Outcome Decode(byte[] file, int fileLength, int texelsNeeded, long maxPixels, out TextureImage? image, out string? problem)
         {
+            if (fileLength < 0 || fileLength > file.Length) throw new ArgumentOutOfRangeException(nameof(fileLength));
+            ReadOnlySpan<byte> png = file.AsSpan(0, fileLength);
             image = null;
             problem = null;
             int width = 0, height = 0, depth = 0, colour = -1;
             byte[]? palette = null, transparency = null;
-            var data = new IdatStream(png);
+            var data = new IdatStream(file);
             var offset = 8;
             while (offset + 12 <= png.Length)
             {
-                var length = BinaryPrimitives.ReadInt32BigEndian(png.AsSpan(offset));
+                var length = BinaryPrimitives.ReadInt32BigEndian(png.Slice(offset));
                 if (length < 0 || offset + 12L + length > png.Length) return Fail("a chunk runs past the end of the file", out problem);
-                var type = png.AsSpan(offset + 4, 4);
-                var body = png.AsSpan(offset + 8, length);
+                var type = png.Slice(offset + 4, 4);
+                var body = png.Slice(offset + 8, length);
                 offset += 12 + length;
                 if (type.SequenceEqual("IHDR"u8))
                 {
@@ -86,53 +98,114 @@ namespace MaterialConverter.Cli
 
         private static int Channels(int colour) => colour switch { 0 => 1, 2 => 3, 3 => 1, 4 => 2, 6 => 4, _ => 0 };
 
+        /// <summary>How much inflated data one read asks for: a few rows, so native zlib runs its fast loop on long stretches.</summary>
+        private const int ReadBytes = 64 * 1024;
+
+        /// <summary>Slack after each row buffer, so the vector Paeth loop may load and store a whole 4-byte pixel at the row's end.</summary>
+        private const int Slack = 4;
+
         private static TextureImage Rows(Stream zlib, int width, int height, int depth, int colour, byte[]? palette, byte[]? transparency, int texelsNeeded)
         {
             var bytesPerSample = depth / 8;
-            var pixelBytes = Channels(colour) * bytesPerSample;
+            var channels = Channels(colour);
+            var pixelBytes = channels * bytesPerSample;
+            if ((long)width * Math.Max(pixelBytes, 4) + 1 + Slack > int.MaxValue) throw new InvalidDataException("a row of " + width + " pixels is too long");
             var stride = width * pixelBytes;
-            var line = new byte[stride];
-            var previous = new byte[stride];
-            var rgba = new byte[width * 4];
-            var builder = new TextureImageBuilder(width, height, texelsNeeded);
-            for (var y = 0; y < height; y++)
+            var rowBytes = stride + 1;
+            // 8-bit rows without a palette or a transparent colour go to the builder as they are; the rest become RGBA first.
+            var direct = depth == 8 && colour != 3 && transparency == null;
+            var rowsPerRead = (int)Math.Max(1, Math.Min(height, ReadBytes / rowBytes));
+            var pool = ArrayPool<byte>.Shared;
+            var data = pool.Rent(rowsPerRead * rowBytes + Slack);
+            var above = pool.Rent(stride + Slack);
+            var line = pool.Rent(stride + Slack);
+            var next = pool.Rent(stride + Slack);
+            var rgba = direct ? null : pool.Rent(width * 4);
+            var pairs = CanPairPaeth(pixelBytes, width);
+            try
             {
-                var filter = zlib.ReadByte();
-                if (filter < 0) throw new EndOfStreamException("the image data ends after " + y + " of " + height + " rows");
-                zlib.ReadExactly(line);
-                Unfilter(filter, line, previous, pixelBytes);
-                ToRgba(line, rgba, width, bytesPerSample, colour, palette, transparency);
-                builder.AddRow(rgba, 0);
-                (line, previous) = (previous, line);
+                Array.Clear(above, 0, stride + Slack);
+                var builder = new TextureImageBuilder(width, height, texelsNeeded, direct ? channels : 4);
+                void Add(byte[] row)
+                {
+                    if (direct) builder.AddRow(row.AsSpan(0, stride));
+                    else
+                    {
+                        ToRgba(row, rgba!, width, bytesPerSample, colour, palette, transparency);
+                        builder.AddRow(rgba.AsSpan(0, width * 4));
+                    }
+                }
+                for (var y = 0; y < height; y += rowsPerRead)
+                {
+                    var rows = Math.Min(rowsPerRead, height - y);
+                    var wanted = rows * rowBytes;
+                    var read = zlib.ReadAtLeast(data.AsSpan(0, wanted), wanted, false);
+                    if (read < wanted) throw new EndOfStreamException("the image data ends after " + (y + read / rowBytes) + " of " + height + " rows");
+                    for (var k = 0; k < rows; k++)
+                    {
+                        var start = k * rowBytes;
+                        if (pairs && k + 1 < rows && data[start] == 4 && data[start + rowBytes] == 4)
+                        {
+                            PaethPair(data.AsSpan(start + 1, stride + Slack), data.AsSpan(start + rowBytes + 1, stride + Slack), line, next, above, stride, pixelBytes);
+                            Add(line);
+                            Add(next);
+                            (above, line, next) = (next, above, line);
+                            k++;
+                            continue;
+                        }
+                        Unfilter(data[start], data.AsSpan(start + 1, stride + Slack), line, above, stride, pixelBytes);
+                        Add(line);
+                        (line, above) = (above, line);
+                    }
+                }
+                return builder.Build();
             }
-            return builder.Build();
+            finally
+            {
+                pool.Return(data);
+                pool.Return(above);
+                pool.Return(line);
+                pool.Return(next);
+                if (rgba != null) pool.Return(rgba);
+            }
         }
 
         /// <summary>
-        /// Undoes one scanline's filter in place (PNG specification, section 7.3 / 9), against the unfiltered line above. The
-        /// first pixel has no left neighbour (a = c = 0), so Average and Paeth reduce to the line above there, and the loops
-        /// after it need no test.
+        /// Undoes one scanline's filter (PNG specification, section 7.3 / 9) from <paramref name="raw"/> into
+        /// <paramref name="line"/>, against the unfiltered line above. The first pixel has no left neighbour (a = c = 0), so
+        /// Sub copies it, and Average and Paeth reduce to the line above there; the loops after it need no test. Every buffer
+        /// holds <see cref="Slack"/> bytes past the <paramref name="n"/> of the row.
         /// </summary>
-        private static void Unfilter(int filter, byte[] line, byte[] above, int bpp)
+        private static void Unfilter(int filter, ReadOnlySpan<byte> raw, byte[] line, byte[] above, int n, int bpp)
         {
-            var n = line.Length;
+            var l = line.AsSpan(0, n);
+            var u = above.AsSpan(0, n);
+            var r = raw.Slice(0, n);
             switch (filter)
             {
                 case 0:
+                    r.CopyTo(l);
                     return;
                 case 1:
-                    for (var i = bpp; i < n; i++) line[i] += line[i - bpp];
+                    r.Slice(0, Math.Min(bpp, n)).CopyTo(l);
+                    for (var i = bpp; i < n; i++) l[i] = (byte)(r[i] + l[i - bpp]);
                     return;
                 case 2:
-                    for (var i = 0; i < n; i++) line[i] += above[i];
+                {
+                    var i = 0;
+                    for (; i + Vector128<byte>.Count <= n; i += Vector128<byte>.Count)
+                        (Vector128.Create(r.Slice(i)) + Vector128.Create(u.Slice(i))).CopyTo(l.Slice(i));
+                    for (; i < n; i++) l[i] = (byte)(r[i] + u[i]);
                     return;
+                }
                 case 3:
-                    for (var i = 0; i < bpp && i < n; i++) line[i] += (byte)(above[i] >> 1);
-                    for (var i = bpp; i < n; i++) line[i] += (byte)((line[i - bpp] + above[i]) >> 1);
+                    for (var i = 0; i < bpp && i < n; i++) l[i] = (byte)(r[i] + (u[i] >> 1));
+                    for (var i = bpp; i < n; i++) l[i] = (byte)(r[i] + ((l[i - bpp] + u[i]) >> 1));
                     return;
                 case 4:
-                    for (var i = 0; i < bpp && i < n; i++) line[i] += above[i];
-                    Paeth(line, above, bpp);
+                    for (var i = 0; i < bpp && i < n; i++) l[i] = (byte)(r[i] + u[i]);
+                    if ((bpp == 3 || bpp == 4) && n >= 2 * bpp && Vector128.IsHardwareAccelerated) PaethPixels(raw, line, above, n, bpp);
+                    else PaethBytes(r, l, u, bpp);
                     return;
                 default:
                     throw new InvalidDataException("a row has the unknown filter type " + filter);
@@ -140,56 +213,125 @@ namespace MaterialConverter.Cli
         }
 
         /// <summary>
-        /// The Paeth predictor after the first pixel. Each byte depends on the one a pixel to its left, so a byte at a time the
-        /// chain of a dozen operations per byte is the cost; for RGB and RGBA a whole pixel's channels go through it at once,
-        /// as 16-bit lanes of one vector. Without branches either way: on a photo-like map the choice between a, b and c is
-        /// unpredictable.
+        /// The Paeth predictor after the first pixel, a whole RGB or RGBA pixel at a time as 16-bit lanes of one vector. Each
+        /// pixel depends on the one to its left, so the chain of operations from one pixel to the next is the cost: with
+        /// <c>p = b - c</c> and <c>q = a - c</c>, the distances are |p|, |q| and |p + q|, and the choice "a if its distance is
+        /// the least, else b if b's is no more than c's, else c" is two comparisons and two selections, without branches
+        /// (on a photo-like map the choice is unpredictable). Loads and stores are whole 4-byte words: an RGB pixel's fourth
+        /// byte is the next pixel's (or the <see cref="Slack"/>), written before that pixel overwrites it.
         /// </summary>
-        private static void Paeth(byte[] line, byte[] above, int bpp)
+        private static void PaethPixels(ReadOnlySpan<byte> raw, byte[] line, byte[] above, int n, int bpp)
         {
-            var l = line.AsSpan();
-            ReadOnlySpan<byte> u = above.AsSpan(0, l.Length);
-            var start = bpp;
-            if ((bpp == 3 || bpp == 4) && Vector128.IsHardwareAccelerated && l.Length >= 2 * bpp)
+            if (raw.Length < n + Slack - 1 || line.Length < n + Slack - 1 || above.Length < n + Slack - 1) throw new ArgumentException("The row buffers lack their slack.");
+            ref var r = ref MemoryMarshal.GetReference(raw);
+            ref var l = ref MemoryMarshal.GetArrayDataReference(line);
+            ref var u = ref MemoryMarshal.GetArrayDataReference(above);
+            var low = Vector128.Create((short)0xFF);
+            var a = Pixel(ref l, 0);
+            var c = Pixel(ref u, 0);
+            for (var i = bpp; i < n; i += bpp)
             {
-                // The last pixel is left to the scalar loop: a 4-byte load of an RGB pixel reads one byte past it.
-                var end = l.Length - bpp;
-                var a = Widen(l, 0);
-                var c = Widen(u, 0);
-                for (var i = bpp; i < end; i += bpp)
-                {
-                    var b = Widen(u, i);
-                    var raw = Widen(l, i);
-                    var pa = Vector128.Abs(b - c);
-                    var pb = Vector128.Abs(a - c);
-                    var pc = Vector128.Abs(a + b - c - c);
-                    var useA = Vector128.LessThanOrEqual(pa, pb) & Vector128.LessThanOrEqual(pa, pc);
-                    var useB = ~useA & Vector128.LessThanOrEqual(pb, pc);
-                    var predicted = Vector128.ConditionalSelect(useA, a, Vector128.ConditionalSelect(useB, b, c));
-                    a = (raw + predicted) & Vector128.Create((short)0xFF);
-                    var bytes = Vector128.Narrow(a, a).AsUInt32().ToScalar();
-                    l[i] = (byte)bytes;
-                    l[i + 1] = (byte)(bytes >> 8);
-                    l[i + 2] = (byte)(bytes >> 16);
-                    if (bpp == 4) l[i + 3] = (byte)(bytes >> 24);
-                    c = b;
-                }
-                start = end;
-            }
-            for (var i = start; i < l.Length; i++)
-            {
-                int a = l[i - bpp], b = u[i], c = u[i - bpp];
-                // |p - a|, |p - b|, |p - c| for p = a + b - c.
-                int pa = Math.Abs(b - c), pb = Math.Abs(a - c), pc = Math.Abs(a + b - c - c);
-                var useA = ((pa - pb - 1) >> 31) & ((pa - pc - 1) >> 31);
-                var useB = ~useA & ((pb - pc - 1) >> 31);
-                l[i] += (byte)((a & useA) | (b & useB) | (c & ~(useA | useB)));
+                var b = Pixel(ref u, i);
+                var p = b - c;
+                var q = a - c;
+                var pa = Vector128.Abs(p);
+                var pb = Vector128.Abs(q);
+                var pc = Vector128.Abs(p + q);
+                var bOrC = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pb, pc), b, c);
+                var predicted = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pa, Vector128.Min(pb, pc)), a, bOrC);
+                a = (Pixel(ref r, i) + predicted) & low;
+                Unsafe.WriteUnaligned(ref Unsafe.Add(ref l, i), Vector128.Narrow(a, a).AsUInt32().ToScalar());
+                c = b;
             }
         }
 
         /// <summary>The 4 bytes at <paramref name="i"/> as the low 16-bit lanes of a vector.</summary>
-        private static Vector128<short> Widen(ReadOnlySpan<byte> bytes, int i)
-            => Vector128.WidenLower(Vector128.CreateScalarUnsafe(BinaryPrimitives.ReadUInt32LittleEndian(bytes.Slice(i))).AsByte()).AsInt16();
+        private static Vector128<short> Pixel(ref byte row, int i)
+            => Vector128.WidenLower(Vector128.CreateScalarUnsafe(Unsafe.ReadUnaligned<uint>(ref Unsafe.Add(ref row, i))).AsByte()).AsInt16();
+
+        /// <summary>Whether <see cref="PaethPair"/> can take two rows: RGB or RGBA pixels, three or more a row, and a way to join two half vectors in one step.</summary>
+        private static bool CanPairPaeth(int bpp, int width)
+            => (bpp == 3 || bpp == 4) && width >= 3 && Vector128.IsHardwareAccelerated && (Sse2.IsSupported || AdvSimd.Arm64.IsSupported);
+
+        /// <summary>
+        /// Two consecutive Paeth rows at once, <paramref name="top"/> and <paramref name="bottom"/>, as a wavefront: one
+        /// vector holds pixel j of the top row in its low half and pixel j - 1 of the bottom row in its high half, whose
+        /// neighbours above are the top row's pixels j - 1 and j - 2, both known by then. The chain from one step to the
+        /// next is as long as <see cref="PaethPixels"/>'s, and each step finishes two pixels.
+        /// </summary>
+        private static void PaethPair(ReadOnlySpan<byte> rawTop, ReadOnlySpan<byte> rawBottom, byte[] top, byte[] bottom, byte[] above, int n, int bpp)
+        {
+            if (rawTop.Length < n + Slack - 1 || rawBottom.Length < n + Slack - 1 || top.Length < n + Slack - 1 || bottom.Length < n + Slack - 1 || above.Length < n + Slack - 1)
+                throw new ArgumentException("The row buffers lack their slack.");
+            for (var i = 0; i < bpp; i++) top[i] = (byte)(rawTop[i] + above[i]);
+            PaethPixelAt(rawTop, top, above, bpp, bpp);
+            for (var i = 0; i < bpp; i++) bottom[i] = (byte)(rawBottom[i] + top[i]);
+            ref var rt = ref MemoryMarshal.GetReference(rawTop);
+            ref var rb = ref MemoryMarshal.GetReference(rawBottom);
+            ref var t = ref MemoryMarshal.GetArrayDataReference(top);
+            ref var b = ref MemoryMarshal.GetArrayDataReference(bottom);
+            ref var u = ref MemoryMarshal.GetArrayDataReference(above);
+            var low = Vector128.Create((short)0xFF);
+            // a = [T(j-1), B(j-2)], c = [U(j-1), T(j-2)] for j = 2.
+            var a = Pixels(ref t, bpp, ref b, 0);
+            var c = Pixels(ref u, bpp, ref t, 0);
+            for (var i = 2 * bpp; i < n; i += bpp)
+            {
+                var pixel = Join(Pixel(ref u, i), a);
+                var p = pixel - c;
+                var q = a - c;
+                var pa = Vector128.Abs(p);
+                var pb = Vector128.Abs(q);
+                var pc = Vector128.Abs(p + q);
+                var bOrC = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pb, pc), pixel, c);
+                var predicted = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pa, Vector128.Min(pb, pc)), a, bOrC);
+                a = (Pixels(ref rt, i, ref rb, i - bpp) + predicted) & low;
+                var bytes = Vector128.Narrow(a, a).AsUInt64().ToScalar();
+                Unsafe.WriteUnaligned(ref Unsafe.Add(ref t, i), (uint)bytes);
+                Unsafe.WriteUnaligned(ref Unsafe.Add(ref b, i - bpp), (uint)(bytes >> 32));
+                c = pixel;
+            }
+            PaethPixelAt(rawBottom, bottom, top, n - bpp, bpp);
+        }
+
+        /// <summary>The 4 bytes at <paramref name="i"/> of one row and at <paramref name="j"/> of another as the 8 16-bit lanes of a vector.</summary>
+        private static Vector128<short> Pixels(ref byte first, int i, ref byte second, int j)
+        {
+            var both = Unsafe.ReadUnaligned<uint>(ref Unsafe.Add(ref first, i)) | ((ulong)Unsafe.ReadUnaligned<uint>(ref Unsafe.Add(ref second, j)) << 32);
+            return Vector128.WidenLower(Vector128.CreateScalarUnsafe(both).AsByte()).AsInt16();
+        }
+
+        /// <summary>The low halves of two vectors, <paramref name="lower"/>'s first: one instruction on x64 and Arm64.</summary>
+        private static Vector128<short> Join(Vector128<short> lower, Vector128<short> upper)
+        {
+            if (Sse2.IsSupported) return Sse2.UnpackLow(lower.AsInt64(), upper.AsInt64()).AsInt16();
+            return AdvSimd.Arm64.ZipLow(lower.AsInt64(), upper.AsInt64()).AsInt16();
+        }
+
+        /// <summary>The Paeth predictor for the one pixel at byte <paramref name="i"/> (not the first) of <paramref name="line"/>.</summary>
+        private static void PaethPixelAt(ReadOnlySpan<byte> raw, byte[] line, byte[] above, int i, int bpp)
+        {
+            for (var k = i; k < i + bpp; k++)
+            {
+                int a = line[k - bpp], b = above[k], c = above[k - bpp];
+                int p = a + b - c, pa = Math.Abs(p - a), pb = Math.Abs(p - b), pc = Math.Abs(p - c);
+                line[k] = (byte)(raw[k] + (pa <= pb && pa <= pc ? a : pb <= pc ? b : c));
+            }
+        }
+
+        /// <summary>The Paeth predictor after the first pixel a byte at a time, for grey and 16-bit pixels.</summary>
+        private static void PaethBytes(ReadOnlySpan<byte> r, Span<byte> l, ReadOnlySpan<byte> u, int bpp)
+        {
+            for (var i = bpp; i < l.Length; i++)
+            {
+                int a = l[i - bpp], b = u[i], c = u[i - bpp];
+                int p = b - c, q = a - c;
+                int pa = Math.Abs(p), pb = Math.Abs(q), pc = Math.Abs(p + q);
+                var useA = ((pa - pb - 1) >> 31) & ((pa - pc - 1) >> 31);
+                var useB = ~useA & ((pb - pc - 1) >> 31);
+                l[i] = (byte)(r[i] + ((a & useA) | (b & useB) | (c & ~(useA | useB))));
+            }
+        }
 
         /// <summary>The IDAT chunks' data read in place, one after the other, as the one zlib stream they are together.</summary>
         private sealed class IdatStream : Stream
@@ -234,32 +376,39 @@ namespace MaterialConverter.Cli
         private static void ToRgba(byte[] line, byte[] rgba, int width, int bytesPerSample, int colour, byte[]? palette, byte[]? transparency)
         {
             var step = bytesPerSample;
-            for (var x = 0; x < width; x++)
+            switch (colour)
             {
-                var o = x * 4;
-                switch (colour)
+                case 0:
                 {
-                    case 0:
+                    var key = transparency != null && transparency.Length >= 2 ? BinaryPrimitives.ReadUInt16BigEndian(transparency) : -1;
+                    for (var x = 0; x < width; x++)
                     {
-                        var g = line[x * step];
-                        rgba[o] = rgba[o + 1] = rgba[o + 2] = g;
-                        rgba[o + 3] = transparency != null && transparency.Length >= 2 && Sample(line, x * step, step) == BinaryPrimitives.ReadUInt16BigEndian(transparency) ? (byte)0 : (byte)255;
-                        break;
+                        var o = x * 4;
+                        rgba[o] = rgba[o + 1] = rgba[o + 2] = line[x * step];
+                        rgba[o + 3] = Sample(line, x * step, step) == key ? (byte)0 : (byte)255;
                     }
-                    case 2:
+                    return;
+                }
+                case 2:
+                {
+                    var keyed = transparency != null && transparency.Length >= 6;
+                    int kr = keyed ? BinaryPrimitives.ReadUInt16BigEndian(transparency) : -1;
+                    int kg = keyed ? BinaryPrimitives.ReadUInt16BigEndian(transparency.AsSpan(2)) : -1;
+                    int kb = keyed ? BinaryPrimitives.ReadUInt16BigEndian(transparency.AsSpan(4)) : -1;
+                    for (var x = 0; x < width; x++)
                     {
-                        var i = x * 3 * step;
+                        int o = x * 4, i = x * 3 * step;
                         rgba[o] = line[i];
                         rgba[o + 1] = line[i + step];
                         rgba[o + 2] = line[i + 2 * step];
-                        rgba[o + 3] = transparency != null && transparency.Length >= 6
-                            && Sample(line, i, step) == BinaryPrimitives.ReadUInt16BigEndian(transparency)
-                            && Sample(line, i + step, step) == BinaryPrimitives.ReadUInt16BigEndian(transparency.AsSpan(2))
-                            && Sample(line, i + 2 * step, step) == BinaryPrimitives.ReadUInt16BigEndian(transparency.AsSpan(4)) ? (byte)0 : (byte)255;
-                        break;
+                        rgba[o + 3] = Sample(line, i, step) == kr && Sample(line, i + step, step) == kg && Sample(line, i + 2 * step, step) == kb ? (byte)0 : (byte)255;
                     }
-                    case 3:
+                    return;
+                }
+                case 3:
+                    for (var x = 0; x < width; x++)
                     {
+                        var o = x * 4;
                         var index = line[x];
                         if (index * 3 + 2 < palette!.Length)
                         {
@@ -269,25 +418,26 @@ namespace MaterialConverter.Cli
                         }
                         else rgba[o] = rgba[o + 1] = rgba[o + 2] = 0;
                         rgba[o + 3] = transparency != null && index < transparency.Length ? transparency[index] : (byte)255;
-                        break;
                     }
-                    case 4:
+                    return;
+                case 4:
+                    for (var x = 0; x < width; x++)
                     {
-                        var i = x * 2 * step;
+                        int o = x * 4, i = x * 2 * step;
                         rgba[o] = rgba[o + 1] = rgba[o + 2] = line[i];
                         rgba[o + 3] = line[i + step];
-                        break;
                     }
-                    default:
+                    return;
+                default:
+                    for (var x = 0; x < width; x++)
                     {
-                        var i = x * 4 * step;
+                        int o = x * 4, i = x * 4 * step;
                         rgba[o] = line[i];
                         rgba[o + 1] = line[i + step];
                         rgba[o + 2] = line[i + 2 * step];
                         rgba[o + 3] = line[i + 3 * step];
-                        break;
                     }
-                }
+                    return;
             }
         }
 

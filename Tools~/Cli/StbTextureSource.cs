@@ -1,4 +1,5 @@
 using System;
+using System.Buffers;
 using System.IO;
 using MaterialConverter.Preview;
 using StbImageSharp;
@@ -44,44 +45,17 @@ namespace MaterialConverter.Cli
                     problem = "the file is larger than " + (MaxFileBytes >> 20) + " MB";
                     return null;
                 }
-                var bytes = File.ReadAllBytes(path);
-                var unsupported = UnsupportedFormat(bytes, path);
-                if (unsupported != null)
+                // Read into a pooled buffer: a run reads a thousand maps, and each fresh array would be zeroed and then dropped.
+                var bytes = ArrayPool<byte>.Shared.Rent((int)info.Length);
+                try
                 {
-                    problem = unsupported + " is not a format the preview decodes";
-                    return null;
+                    var length = ReadAll(path, bytes);
+                    return Decode(path, bytes, length, out problem);
                 }
-                if (PngDecoder.IsPng(bytes))
+                finally
                 {
-                    var outcome = PngDecoder.Decode(bytes, m_TexelsNeeded, MaxPixels, out var png, out var why);
-                    if (outcome == PngDecoder.Outcome.Decoded) return png;
-                    if (outcome == PngDecoder.Outcome.Failed)
-                    {
-                        problem = "it could not be decoded (" + why + ")";
-                        return null;
-                    }
+                    ArrayPool<byte>.Shared.Return(bytes);
                 }
-                using (var stream = new MemoryStream(bytes, false))
-                {
-                    var header = ImageInfo.FromStream(stream);
-                    if (header == null)
-                    {
-                        problem = "it is not an image format the preview decodes";
-                        return null;
-                    }
-                    if ((long)header.Value.Width * header.Value.Height > MaxPixels)
-                    {
-                        problem = "its " + header.Value.Width + " x " + header.Value.Height + " pixels exceed the preview's limit";
-                        return null;
-                    }
-                }
-                if (IsRadiance(bytes))
-                {
-                    var hdr = ImageResultFloat.FromMemory(bytes, ColorComponents.RedGreenBlueAlpha);
-                    return TextureImage.FromRgbaFloat(hdr.Width, hdr.Height, hdr.Data, true, m_TexelsNeeded);
-                }
-                var image = ImageResult.FromMemory(bytes, ColorComponents.RedGreenBlueAlpha);
-                return TextureImage.FromRgba8(image.Width, image.Height, image.Data, m_TexelsNeeded);
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is InvalidOperationException
                 || e is ArgumentException || e is IndexOutOfRangeException || e is NotSupportedException || e is OverflowException)
@@ -91,8 +65,62 @@ namespace MaterialConverter.Cli
             }
         }
 
+        /// <summary>The first <paramref name="length"/> bytes of <paramref name="bytes"/>, the file at <paramref name="path"/>, as an image.</summary>
+        private TextureImage? Decode(string path, byte[] bytes, int length, out string? problem)
+        {
+            problem = null;
+            var file = bytes.AsSpan(0, length);
+            var unsupported = UnsupportedFormat(file, path);
+            if (unsupported != null)
+            {
+                problem = unsupported + " is not a format the preview decodes";
+                return null;
+            }
+            if (PngDecoder.IsPng(file))
+            {
+                var outcome = PngDecoder.Decode(bytes, length, m_TexelsNeeded, MaxPixels, out var png, out var why);
+                if (outcome == PngDecoder.Outcome.Decoded) return png;
+                if (outcome == PngDecoder.Outcome.Failed)
+                {
+                    problem = "it could not be decoded (" + why + ")";
+                    return null;
+                }
+            }
+            using (var stream = new MemoryStream(bytes, 0, length, false))
+            {
+                var header = ImageInfo.FromStream(stream);
+                if (header == null)
+                {
+                    problem = "it is not an image format the preview decodes";
+                    return null;
+                }
+                if ((long)header.Value.Width * header.Value.Height > MaxPixels)
+                {
+                    problem = "its " + header.Value.Width + " x " + header.Value.Height + " pixels exceed the preview's limit";
+                    return null;
+                }
+            }
+            if (IsRadiance(file))
+            {
+                var hdr = ImageResultFloat.FromStream(new MemoryStream(bytes, 0, length, false), ColorComponents.RedGreenBlueAlpha);
+                return TextureImage.FromRgbaFloat(hdr.Width, hdr.Height, hdr.Data, true, m_TexelsNeeded);
+            }
+            var image = ImageResult.FromStream(new MemoryStream(bytes, 0, length, false), ColorComponents.RedGreenBlueAlpha);
+            return TextureImage.FromRgba8(image.Width, image.Height, image.Data, m_TexelsNeeded);
+        }
+
+        /// <summary>Reads the whole file into <paramref name="buffer"/>; returns its length (a file that grew since is read as far as the buffer holds).</summary>
+        private static int ReadAll(string path, byte[] buffer)
+        {
+            using var handle = File.OpenHandle(path, FileMode.Open, FileAccess.Read, FileShare.Read, FileOptions.SequentialScan);
+            var total = 0;
+            int read;
+            while (total < buffer.Length && (read = RandomAccess.Read(handle, buffer.AsSpan(total), total)) > 0) total += read;
+            return total;
+        }
+
         /// <summary>The name of a known format StbImageSharp cannot read, by signature first and extension second.</summary>
-        private static string? UnsupportedFormat(byte[] b, string path)
+        private static string? UnsupportedFormat(ReadOnlySpan<byte> b, string path)
         {
             if (b.Length >= 4 && b[0] == 0x76 && b[1] == 0x2F && b[2] == 0x31 && b[3] == 0x01) return "OpenEXR";
             if (b.Length >= 4 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) || (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42))) return "TIFF";
@@ -110,7 +138,7 @@ namespace MaterialConverter.Cli
             }
         }
 
-        private static bool IsRadiance(byte[] b)
+        private static bool IsRadiance(ReadOnlySpan<byte> b)
             => b.Length >= 2 && b[0] == '#' && b[1] == '?';
     }
 }

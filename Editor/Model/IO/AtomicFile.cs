@@ -10,7 +10,12 @@ namespace MaterialConverter.Model.IO
     /// </summary>
     public static class AtomicFile
     {
-        public static void Write(string path, byte[] bytes)
+        /// <param name="durable">
+        /// True to flush the bytes to the disk before the rename, so a power cut cannot leave the new name on an empty file:
+        /// for what a user keeps (graphs, materials, the manifest that vouches for them). False for what a run draws again
+        /// (report pages, swatches), where the flush would be most of the cost of writing thousands of small files.
+        /// </param>
+        public static void Write(string path, byte[] bytes, bool durable = true)
         {
             var target = Path.GetFullPath(path);
             var folder = Path.GetDirectoryName(target) ?? ".";
@@ -20,7 +25,7 @@ namespace MaterialConverter.Model.IO
                 using (var stream = new FileStream(temporary, FileMode.CreateNew, FileAccess.Write, FileShare.None))
                 {
                     stream.Write(bytes, 0, bytes.Length);
-                    stream.Flush(true);
+                    stream.Flush(durable);
                 }
                 if (File.Exists(target)) File.Replace(temporary, target, null);
                 else File.Move(temporary, target);

@@ -33,8 +33,8 @@ namespace MaterialConverter.Tests.Preview
         {
             var builder = new TextureImageBuilder(4, 2, 1);
             Assert.That(builder.Factor, Is.EqualTo(2), "a 4 x 2 image keeps 1 texel a side at factor 2");
-            builder.AddRow(new byte[] { 0, 0, 0, 255, 100, 0, 0, 255, 10, 10, 10, 255, 20, 20, 20, 255 }, 0);
-            builder.AddRow(new byte[] { 0, 0, 0, 255, 101, 0, 0, 255, 30, 30, 30, 255, 40, 40, 40, 255 }, 0);
+            builder.AddRow(new byte[] { 0, 0, 0, 255, 100, 0, 0, 255, 10, 10, 10, 255, 20, 20, 20, 255 });
+            builder.AddRow(new byte[] { 0, 0, 0, 255, 101, 0, 0, 255, 30, 30, 30, 255, 40, 40, 40, 255 });
             var image = builder.Build();
             Assert.That((image.Width, image.Height), Is.EqualTo((2, 1)));
             Assert.That(image.Pixels, Is.EqualTo(new[] { 50f / 255, 0, 0, 1, 25f / 255, 25f / 255, 25f / 255, 1 }).Within(1e-6));

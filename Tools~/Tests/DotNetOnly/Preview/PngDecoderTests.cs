@@ -38,6 +38,35 @@ namespace MaterialConverter.Tests.Preview
             Assert.That(image.Pixels, Is.EqualTo(oracle.Data.Select(b => b * (1f / 255f)).ToArray()));
         }
 
+        [TestCase(2, 1)]
+        [TestCase(2, 2)]
+        [TestCase(2, 3)]
+        [TestCase(2, 7)]
+        [TestCase(2, 64)]
+        [TestCase(6, 1)]
+        [TestCase(6, 3)]
+        [TestCase(6, 5)]
+        [TestCase(6, 61)]
+        [TestCase(0, 9)]
+        [TestCase(4, 9)]
+        public void GivenRunsOfPaethRowsAmongTheOtherFilters_WhenDecodedUnreduced_ThenItMatchesStbImageSharp(int colourType, int width)
+        {
+            // Consecutive Paeth rows are unfiltered two at a time, in runs that can start on any row and cross the decoder's
+            // reads: every row Paeth, then a seeded mix in which Paeth is the most common filter, as image editors write.
+            var channels = colourType switch { 0 => 1, 2 => 3, 4 => 2, _ => 4 };
+            const int height = 300;
+            var random = new Random(width * 31 + colourType);
+            var mix = new int[height];
+            for (var y = 0; y < height; y++) mix[y] = random.Next(3) == 0 ? random.Next(4) : 4;
+            foreach (var filters in new Func<int, int>[] { _ => 4, y => mix[y] })
+            {
+                var png = TestPng.Encode(width, height, colourType, Samples(width, height, channels, width + colourType), filters);
+                Assert.That(PngDecoder.Decode(png, 0, long.MaxValue, out var image, out var problem), Is.EqualTo(PngDecoder.Outcome.Decoded), problem);
+                var oracle = ImageResult.FromMemory(png, ColorComponents.RedGreenBlueAlpha);
+                Assert.That(image!.Pixels, Is.EqualTo(oracle.Data.Select(b => b * (1f / 255f)).ToArray()));
+            }
+        }
+
         [Test]
         public void GivenA512PngForA128Swatch_WhenDecoded_ThenItIsTheBoxFilteredHalfOfTheFullDecode()
         {
