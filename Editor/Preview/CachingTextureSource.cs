@@ -25,6 +25,8 @@ namespace MaterialConverter.Preview
         private readonly Dictionary<string, Entry> m_Entries = new Dictionary<string, Entry>(StringComparer.Ordinal);
         /// <summary>Decoded images, most recently used first; failures are not in it and never evicted.</summary>
         private readonly LinkedList<Entry> m_Recent = new LinkedList<Entry>();
+        /// <summary>The sum of <see cref="Entry.Counted"/> over <see cref="m_Recent"/>.</summary>
+        private long m_Kept;
 
         /// <param name="texelsNeeded">The texels each side of an image keeps (<see cref="SwatchOptions.TexelsNeeded"/>); 0 keeps what the source gives.</param>
         public CachingTextureSource(ITextureSource inner, long budgetBytes = DefaultBudgetBytes, int texelsNeeded = 0)
@@ -65,12 +67,14 @@ namespace MaterialConverter.Preview
                     if (!m_Entries.TryGetValue(entry.Path, out var current) || current != entry) return;
                     m_Recent.AddFirst(entry.Node);
                 }
-                long bytes = 0;
-                foreach (var kept in m_Recent) bytes += kept.Bytes;
-                while (bytes > m_Budget && m_Recent.Count > 1)
+                // An image grows as its levels and slope maps are built: what it holds is counted again each time it is asked for.
+                var bytes = entry.Bytes;
+                m_Kept += bytes - entry.Counted;
+                entry.Counted = bytes;
+                while (m_Kept > m_Budget && m_Recent.Count > 1)
                 {
                     var oldest = m_Recent.Last!.Value;
-                    bytes -= oldest.Bytes;
+                    m_Kept -= oldest.Counted;
                     m_Recent.RemoveLast();
                     m_Entries.Remove(oldest.Path);
                 }
@@ -93,6 +97,8 @@ namespace MaterialConverter.Preview
             public string Path { get; }
             public LinkedListNode<Entry> Node { get; }
             public long Bytes => m_Image?.Bytes ?? 0;
+            /// <summary>What the cache counted for this image when it was last asked for (guarded by the cache's lock).</summary>
+            public long Counted { get; set; }
 
             public TextureImage? Get(ITextureSource inner, int texelsNeeded, out string? problem)
             {

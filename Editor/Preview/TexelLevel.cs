@@ -66,12 +66,18 @@ namespace MaterialConverter.Preview
             return new Vector4(colour[codes[p]], colour[codes[p + 1]], colour[codes[p + 2]], m_AlphaTable![codes[p + 3]]);
         }
 
-        /// <summary>The next coarser level (half the size, at least 1 x 1), or null when this one is 1 x 1.</summary>
+        /// <summary>Whether there is a coarser level: this one is larger than 1 x 1.</summary>
+        public bool HasNext => Width > 1 || Height > 1;
+        /// <summary>The size of the next coarser level, known before it is built.</summary>
+        public int NextWidth => Math.Max(1, Width / 2);
+        public int NextHeight => Math.Max(1, Height / 2);
+
+        /// <summary>The next coarser level (half the size, at least 1 x 1), built on first use, or null when this one is 1 x 1.</summary>
         public TexelLevel? Next
         {
             get
             {
-                if (Width == 1 && Height == 1) return null;
+                if (!HasNext) return null;
                 lock (m_Lock) return m_Next ?? (m_Next = Halve());
             }
         }
@@ -118,7 +124,7 @@ namespace MaterialConverter.Preview
 
         private TexelLevel Halve()
         {
-            int w = Math.Max(1, Width / 2), h = Math.Max(1, Height / 2);
+            int w = NextWidth, h = NextHeight;
             var texels = new Vector4[w * h];
             for (var y = 0; y < h; y++)
             {

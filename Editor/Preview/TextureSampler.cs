@@ -35,7 +35,8 @@ namespace MaterialConverter.Preview
             var radians = t.RotationDegrees * MathF.PI / 180f;
             float cos = MathF.Cos(radians), sin = MathF.Sin(radians);
             var level = m_Image.Level(reference.ColorSpace == ColorSpace.Srgb);
-            while (level.Next is TexelLevel coarser && TexelsPerUvUnit(coarser, t, cos, sin) >= context.PixelsPerUvUnit) level = coarser;
+            // A coarser level is built only when it will be read: its size alone says whether it still has a texel per pixel.
+            while (level.HasNext && TexelsPerUvUnit(level.NextWidth, level.NextHeight, t, cos, sin) >= context.PixelsPerUvUnit) level = level.Next!;
             m_Level = level;
             m_Width = level.Width;
             m_Height = level.Height;
@@ -51,11 +52,11 @@ namespace MaterialConverter.Preview
             if (reference.UvSet != 0) context.Note("UV set " + reference.UvSet + " drawn with the sphere's only UV set");
         }
 
-        /// <summary>How many texels of <paramref name="level"/> one unit of u or of v crosses, whichever is fewer.</summary>
-        private static float TexelsPerUvUnit(TexelLevel level, UvTransform t, float cos, float sin)
+        /// <summary>How many texels of a level of this size one unit of u or of v crosses, whichever is fewer.</summary>
+        private static float TexelsPerUvUnit(int width, int height, UvTransform t, float cos, float sin)
         {
-            var alongU = Math.Abs(t.ScaleU) * Length(level.Width * cos, level.Height * sin);
-            var alongV = Math.Abs(t.ScaleV) * Length(level.Width * sin, level.Height * cos);
+            var alongU = Math.Abs(t.ScaleU) * Length(width * cos, height * sin);
+            var alongV = Math.Abs(t.ScaleV) * Length(width * sin, height * cos);
             return Math.Min(alongU, alongV);
         }
 
