@@ -1,4 +1,5 @@
 using System;
+using System.Buffers;
 using System.Collections.Generic;
 using System.Numerics;
 using MaterialConverter.Model.Source;
@@ -92,23 +93,32 @@ namespace MaterialConverter.Preview
             lock (m_Lock)
             {
                 if (m_Slopes.TryGetValue(key, out var cached)) return cached;
-                var heights = new float[Width * Height];
-                for (var i = 0; i < heights.Length; i++) heights[i] = TextureSampler.ScalarOf(Texel(i), channel);
-                var slopes = new Vector2[heights.Length];
-                for (var y = 0; y < Height; y++)
+                var count = Width * Height;
+                // The heights are needed only while the slopes are built: a pooled buffer, not an allocation per bump map.
+                var heights = ArrayPool<float>.Shared.Rent(count);
+                try
                 {
-                    int up = Neighbour(y - 1, Height, clamp), down = Neighbour(y + 1, Height, clamp);
-                    var dyScale = Spacing(up, down, clamp);
-                    for (var x = 0; x < Width; x++)
+                    for (var i = 0; i < count; i++) heights[i] = TextureSampler.ScalarOf(Texel(i), channel);
+                    var slopes = new Vector2[count];
+                    for (var y = 0; y < Height; y++)
                     {
-                        int left = Neighbour(x - 1, Width, clamp), right = Neighbour(x + 1, Width, clamp);
-                        var dx = (heights[y * Width + right] - heights[y * Width + left]) * Spacing(left, right, clamp);
-                        var dy = (heights[down * Width + x] - heights[up * Width + x]) * dyScale;
-                        slopes[y * Width + x] = new Vector2(dx, dy);
+                        int up = Neighbour(y - 1, Height, clamp), down = Neighbour(y + 1, Height, clamp);
+                        var dyScale = Spacing(up, down, clamp);
+                        for (var x = 0; x < Width; x++)
+                        {
+                            int left = Neighbour(x - 1, Width, clamp), right = Neighbour(x + 1, Width, clamp);
+                            var dx = (heights[y * Width + right] - heights[y * Width + left]) * Spacing(left, right, clamp);
+                            var dy = (heights[down * Width + x] - heights[up * Width + x]) * dyScale;
+                            slopes[y * Width + x] = new Vector2(dx, dy);
+                        }
                     }
+                    m_Slopes[key] = slopes;
+                    return slopes;
                 }
-                m_Slopes[key] = slopes;
-                return slopes;
+                finally
+                {
+                    ArrayPool<float>.Shared.Return(heights);
+                }
             }
         }
 
