@@ -12,7 +12,8 @@ namespace MaterialConverter.Benchmarks
     /// <c>/usr/bin/time</c> for wall time and peak resident memory, as a user runs it. Issue 15's targets, on 2 cores:
     /// 1,000 materials over 200 shared textures with previews and report in at most 12 s; 200 materials with 1,000 distinct
     /// textures in at most 4 s; at most 600 MB at 1,000 materials and 800 MB at 10,000; a re-run over unchanged inputs
-    /// (the cache) under 2 s; all cores at least 1.8x one. Not a test: it prints figures, it asserts nothing.
+    /// (the cache) under 2 s; all cores at least 1.8x one (measured both as one core, <c>taskset -c 0</c>, and as one
+    /// thread on every core, <c>--jobs 1</c>). Not a test: it prints figures, it asserts nothing.
     /// Usage: <c>scale DIR [--matconv PATH/matconv.dll] [--only NAME] [-- extra matconv arguments]</c>.
     /// </summary>
     public static class ScaleBenchmark
@@ -26,6 +27,9 @@ namespace MaterialConverter.Benchmarks
                 Fresh = fresh;
                 Arguments = arguments;
             }
+
+            /// <summary>True to run the process on one core (<c>taskset -c 0</c>): the runtime's own threads share it too.</summary>
+            public bool OneCore { get; set; }
 
             public string Name { get; }
             public string Library { get; }
@@ -55,10 +59,13 @@ namespace MaterialConverter.Benchmarks
             {
                 new Case("1,000 materials, 200 textures, previews + report", "lib-1000", true, "--report", "report.html"),
                 new Case("  the same, second run (unchanged inputs)", "lib-1000", false, "--report", "report.html"),
-                new Case("  the same, one core (--jobs 1)", "lib-1000", true, "--report", "report.html", "--jobs", "1"),
+                new Case("  the same, one core (taskset -c 0)", "lib-1000", true, "--report", "report.html") { OneCore = true },
+                new Case("  the same, one thread (--jobs 1)", "lib-1000", true, "--report", "report.html", "--jobs", "1"),
                 new Case("  previews, no report", "lib-1000", true),
                 new Case("  --no-preview", "lib-1000", true, "--no-preview"),
                 new Case("200 materials, 1,000 distinct textures, previews + report", "lib-200x1000", true, "--report", "report.html"),
+                new Case("  the same, one core (taskset -c 0)", "lib-200x1000", true, "--report", "report.html") { OneCore = true },
+                new Case("  the same, one thread (--jobs 1)", "lib-200x1000", true, "--report", "report.html", "--jobs", "1"),
                 new Case("10,000 materials, 200 textures, previews + report", "lib-10000", true, "--report", "report.html"),
             };
             Console.WriteLine("| case | wall s | peak MB | report.html MB |");
@@ -71,7 +78,9 @@ namespace MaterialConverter.Benchmarks
                 SyntheticLibrary.Write(library, spec.Materials, spec.Textures, spec.Files);
                 var output = Path.Combine(root, c.Library + "-out");
                 if (c.Fresh && Directory.Exists(output)) Directory.Delete(output, true);
-                var arguments = new List<string> { "-f", "%e %M", "dotnet", matconv, "convert", library, "--out", output, "--quiet" };
+                var arguments = new List<string> { "-f", "%e %M" };
+                if (c.OneCore) arguments.AddRange(new[] { "taskset", "-c", "0" });
+                arguments.AddRange(new[] { "dotnet", matconv, "convert", library, "--out", output, "--quiet" });
                 arguments.AddRange(c.Arguments);
                 arguments.AddRange(extra);
                 var start = new ProcessStartInfo("/usr/bin/time") { RedirectStandardError = true, RedirectStandardOutput = true };
