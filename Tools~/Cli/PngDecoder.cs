@@ -214,11 +214,10 @@ namespace MaterialConverter.Cli
 
         /// <summary>
         /// The Paeth predictor after the first pixel, a whole RGB or RGBA pixel at a time as 16-bit lanes of one vector. Each
-        /// pixel depends on the one to its left, so the chain of operations from one pixel to the next is the cost: with
-        /// <c>p = b - c</c> and <c>q = a - c</c>, the distances are |p|, |q| and |p + q|, and the choice "a if its distance is
-        /// the least, else b if b's is no more than c's, else c" is two comparisons and two selections, without branches
-        /// (on a photo-like map the choice is unpredictable). Loads and stores are whole 4-byte words: an RGB pixel's fourth
-        /// byte is the next pixel's (or the <see cref="Slack"/>), written before that pixel overwrites it.
+        /// pixel depends on the one to its left, so the chain of operations from one pixel to the next is the cost (see
+        /// <see cref="Predict(Vector128{short}, Vector128{short}, Vector128{short})"/>). Loads and stores are whole 4-byte
+        /// words: an RGB pixel's fourth byte is the next pixel's (or the <see cref="Slack"/>), written before that pixel
+        /// overwrites it.
         /// </summary>
         private static void PaethPixels(ReadOnlySpan<byte> raw, byte[] line, byte[] above, int n, int bpp)
         {
@@ -232,17 +231,39 @@ namespace MaterialConverter.Cli
             for (var i = bpp; i < n; i += bpp)
             {
                 var b = Pixel(ref u, i);
-                var p = b - c;
-                var q = a - c;
-                var pa = Vector128.Abs(p);
-                var pb = Vector128.Abs(q);
-                var pc = Vector128.Abs(p + q);
-                var bOrC = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pb, pc), b, c);
-                var predicted = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pa, Vector128.Min(pb, pc)), a, bOrC);
-                a = (Pixel(ref r, i) + predicted) & low;
+                a = (Pixel(ref r, i) + Predict(a, b, c)) & low;
                 Unsafe.WriteUnaligned(ref Unsafe.Add(ref l, i), Vector128.Narrow(a, a).AsUInt32().ToScalar());
                 c = b;
             }
+        }
+
+        /// <summary>
+        /// The Paeth predictor of each lane from its left (a), upper (b) and upper-left (c) neighbours: with <c>p = b - c</c>
+        /// and <c>q = a - c</c> the distances are |p|, |q| and |p + q|, and "a if its distance is the least, else b if b's
+        /// is no more than c's, else c" is two comparisons and two selections, without branches (on a photo-like map the
+        /// choice is unpredictable).
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        private static Vector128<short> Predict(Vector128<short> a, Vector128<short> b, Vector128<short> c)
+        {
+            var p = b - c;
+            var q = a - c;
+            var pa = Vector128.Abs(p);
+            var pb = Vector128.Abs(q);
+            var pc = Vector128.Abs(p + q);
+            var bOrC = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pb, pc), b, c);
+            return Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pa, Vector128.Min(pb, pc)), a, bOrC);
+        }
+
+        /// <summary>The same predictor for one byte, as masks instead of branches.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        private static int Predict(int a, int b, int c)
+        {
+            int p = b - c, q = a - c;
+            int pa = Math.Abs(p), pb = Math.Abs(q), pc = Math.Abs(p + q);
+            var useA = ((pa - pb - 1) >> 31) & ((pa - pc - 1) >> 31);
+            var useB = ~useA & ((pb - pc - 1) >> 31);
+            return (a & useA) | (b & useB) | (c & ~(useA | useB));
         }
 
         /// <summary>The 4 bytes at <paramref name="i"/> as the low 16-bit lanes of a vector.</summary>
@@ -264,7 +285,7 @@ namespace MaterialConverter.Cli
             if (rawTop.Length < n + Slack - 1 || rawBottom.Length < n + Slack - 1 || top.Length < n + Slack - 1 || bottom.Length < n + Slack - 1 || above.Length < n + Slack - 1)
                 throw new ArgumentException("The row buffers lack their slack.");
             for (var i = 0; i < bpp; i++) top[i] = (byte)(rawTop[i] + above[i]);
-            PaethPixelAt(rawTop, top, above, bpp, bpp);
+            PaethBytes(rawTop.Slice(0, 2 * bpp), top.AsSpan(0, 2 * bpp), above.AsSpan(0, 2 * bpp), bpp);
             for (var i = 0; i < bpp; i++) bottom[i] = (byte)(rawBottom[i] + top[i]);
             ref var rt = ref MemoryMarshal.GetReference(rawTop);
             ref var rb = ref MemoryMarshal.GetReference(rawBottom);
@@ -278,20 +299,13 @@ namespace MaterialConverter.Cli
             for (var i = 2 * bpp; i < n; i += bpp)
             {
                 var pixel = Join(Pixel(ref u, i), a);
-                var p = pixel - c;
-                var q = a - c;
-                var pa = Vector128.Abs(p);
-                var pb = Vector128.Abs(q);
-                var pc = Vector128.Abs(p + q);
-                var bOrC = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pb, pc), pixel, c);
-                var predicted = Vector128.ConditionalSelect(Vector128.LessThanOrEqual(pa, Vector128.Min(pb, pc)), a, bOrC);
-                a = (Pixels(ref rt, i, ref rb, i - bpp) + predicted) & low;
+                a = (Pixels(ref rt, i, ref rb, i - bpp) + Predict(a, pixel, c)) & low;
                 var bytes = Vector128.Narrow(a, a).AsUInt64().ToScalar();
                 Unsafe.WriteUnaligned(ref Unsafe.Add(ref t, i), (uint)bytes);
                 Unsafe.WriteUnaligned(ref Unsafe.Add(ref b, i - bpp), (uint)(bytes >> 32));
                 c = pixel;
             }
-            PaethPixelAt(rawBottom, bottom, top, n - bpp, bpp);
+            PaethBytes(rawBottom.Slice(n - 2 * bpp, 2 * bpp), bottom.AsSpan(n - 2 * bpp, 2 * bpp), top.AsSpan(n - 2 * bpp, 2 * bpp), bpp);
         }
 
         /// <summary>The 4 bytes at <paramref name="i"/> of one row and at <paramref name="j"/> of another as the 8 16-bit lanes of a vector.</summary>
@@ -308,29 +322,10 @@ namespace MaterialConverter.Cli
             return AdvSimd.Arm64.ZipLow(lower.AsInt64(), upper.AsInt64()).AsInt16();
         }
 
-        /// <summary>The Paeth predictor for the one pixel at byte <paramref name="i"/> (not the first) of <paramref name="line"/>.</summary>
-        private static void PaethPixelAt(ReadOnlySpan<byte> raw, byte[] line, byte[] above, int i, int bpp)
-        {
-            for (var k = i; k < i + bpp; k++)
-            {
-                int a = line[k - bpp], b = above[k], c = above[k - bpp];
-                int p = a + b - c, pa = Math.Abs(p - a), pb = Math.Abs(p - b), pc = Math.Abs(p - c);
-                line[k] = (byte)(raw[k] + (pa <= pb && pa <= pc ? a : pb <= pc ? b : c));
-            }
-        }
-
-        /// <summary>The Paeth predictor after the first pixel a byte at a time, for grey and 16-bit pixels.</summary>
+        /// <summary>The Paeth predictor after the first pixel a byte at a time: grey and 16-bit rows, and the pixels at the ends of a <see cref="PaethPair"/>.</summary>
         private static void PaethBytes(ReadOnlySpan<byte> r, Span<byte> l, ReadOnlySpan<byte> u, int bpp)
         {
-            for (var i = bpp; i < l.Length; i++)
-            {
-                int a = l[i - bpp], b = u[i], c = u[i - bpp];
-                int p = b - c, q = a - c;
-                int pa = Math.Abs(p), pb = Math.Abs(q), pc = Math.Abs(p + q);
-                var useA = ((pa - pb - 1) >> 31) & ((pa - pc - 1) >> 31);
-                var useB = ~useA & ((pb - pc - 1) >> 31);
-                l[i] = (byte)(r[i] + ((a & useA) | (b & useB) | (c & ~(useA | useB))));
-            }
+            for (var i = bpp; i < l.Length; i++) l[i] = (byte)(r[i] + Predict(l[i - bpp], u[i], u[i - bpp]));
         }
 
         /// <summary>The IDAT chunks' data read in place, one after the other, as the one zlib stream they are together.</summary>
