@@ -2,8 +2,8 @@ using System;
 using System.Buffers;
 using System.Collections.Generic;
 using System.Numerics;
-using MaterialConverter.Model.Source;
 using System.Runtime.CompilerServices;
+using MaterialConverter.Model.Source;
 
 namespace MaterialConverter.Preview
 {

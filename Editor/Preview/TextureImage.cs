@@ -6,8 +6,8 @@ namespace MaterialConverter.Preview
     /// A decoded image as the swatch renderer samples it: RGBA in the file's own encoding (sRGB-encoded for 8-bit colour
     /// files, linear for HDR), top row first. It is kept only as large as a swatch needs: reduced by a whole factor on
     /// creation (box filter) while each side stays at least the texels asked for (<see cref="SwatchOptions.TexelsNeeded"/>),
-    /// and never larger than <see cref="MaxSize"/>. 8-bit images keep their bytes (4 per pixel); the float texels a
-    /// swatch samples are built on first use, once per colour space.
+    /// and never larger than <see cref="MaxSize"/>. 8-bit images keep their bytes (4 per pixel), which a swatch samples
+    /// through a table per colour space; HDR images keep floats, decoded once per colour space on first use.
     /// </summary>
     public sealed class TextureImage
     {
