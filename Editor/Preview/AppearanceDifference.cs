@@ -1,4 +1,5 @@
 using System;
+using System.Buffers;
 
 namespace MaterialConverter.Preview
 {
@@ -31,22 +32,30 @@ namespace MaterialConverter.Preview
         {
             if (a.Width != b.Width || a.Height != b.Height)
                 throw new ArgumentException("Swatches of different sizes cannot be compared (" + a.Width + "x" + a.Height + " and " + b.Width + "x" + b.Height + ").");
-            var differences = new double[a.Coverage.Length];
-            var count = 0;
-            double sum = 0, max = 0;
-            for (var i = 0; i < a.Coverage.Length; i++)
+            // One buffer per comparison for the percentile, and a run compares thousands: it comes from a pool.
+            var differences = ArrayPool<double>.Shared.Rent(a.Coverage.Length);
+            try
             {
-                if (!a.Coverage[i] || !b.Coverage[i]) continue;
-                var labA = CieLab.FromLinearRgb(a.Linear[i * 3], a.Linear[i * 3 + 1], a.Linear[i * 3 + 2]);
-                var labB = CieLab.FromLinearRgb(b.Linear[i * 3], b.Linear[i * 3 + 1], b.Linear[i * 3 + 2]);
-                var d = Ciede2000.Difference(labA, labB);
-                differences[count++] = d;
-                sum += d;
-                if (d > max) max = d;
+                var count = 0;
+                double sum = 0, max = 0;
+                for (var i = 0; i < a.Coverage.Length; i++)
+                {
+                    if (!a.Coverage[i] || !b.Coverage[i]) continue;
+                    var labA = CieLab.FromLinearRgb(a.Linear[i * 3], a.Linear[i * 3 + 1], a.Linear[i * 3 + 2]);
+                    var labB = CieLab.FromLinearRgb(b.Linear[i * 3], b.Linear[i * 3 + 1], b.Linear[i * 3 + 2]);
+                    var d = Ciede2000.Difference(labA, labB);
+                    differences[count++] = d;
+                    sum += d;
+                    if (d > max) max = d;
+                }
+                if (count == 0) return new AppearanceDifference(0, 0, 0, 0);
+                var rank = Math.Max(0, (int)Math.Ceiling(0.95 * count) - 1);
+                return new AppearanceDifference(sum / count, Select(differences, count, rank), max, count);
             }
-            if (count == 0) return new AppearanceDifference(0, 0, 0, 0);
-            var rank = Math.Max(0, (int)Math.Ceiling(0.95 * count) - 1);
-            return new AppearanceDifference(sum / count, Select(differences, count, rank), max, count);
+            finally
+            {
+                ArrayPool<double>.Shared.Return(differences);
+            }
         }
 
         /// <summary>The value that would sit at <paramref name="rank"/> if the first <paramref name="count"/> values were sorted (Hoare's selection: linear time, where a sort was a third of the comparison's cost).</summary>

@@ -1,3 +1,5 @@
+using System;
+using System.Buffers;
 using System.IO;
 using System.IO.Compression;
 
@@ -13,26 +15,39 @@ namespace MaterialConverter.Preview
 
         public static byte[] Encode(Swatch swatch)
         {
-            using (var png = new MemoryStream())
+            var stride = swatch.Width * 3 + 1;
+            var length = stride * swatch.Height;
+            // Thousands of swatches a run: the scanlines come from a pool, and the compressed data goes straight into the file.
+            var raw = ArrayPool<byte>.Shared.Rent(length);
+            try
             {
-                png.Write(new byte[] { 137, 80, 78, 71, 13, 10, 26, 10 }, 0, 8);
-                var header = new byte[13];
-                WriteBigEndian(header, 0, (uint)swatch.Width);
-                WriteBigEndian(header, 4, (uint)swatch.Height);
-                header[8] = 8; // bit depth
-                header[9] = 2; // colour type: RGB
-                Chunk(png, "IHDR", header);
-                Chunk(png, "IDAT", Compress(Scanlines(swatch)));
-                Chunk(png, "IEND", new byte[0]);
-                return png.ToArray();
+                Scanlines(swatch, raw);
+                using (var png = new MemoryStream(length / 2 + 64))
+                {
+                    png.Write(new byte[] { 137, 80, 78, 71, 13, 10, 26, 10 }, 0, 8);
+                    var header = new byte[13];
+                    WriteBigEndian(header, 0, (uint)swatch.Width);
+                    WriteBigEndian(header, 4, (uint)swatch.Height);
+                    header[8] = 8; // bit depth
+                    header[9] = 2; // colour type: RGB
+                    Chunk(png, "IHDR", header, 0, header.Length);
+                    var start = BeginChunk(png, "IDAT");
+                    Compress(raw, length, png);
+                    EndChunk(png, start);
+                    Chunk(png, "IEND", header, 0, 0);
+                    return png.ToArray();
+                }
+            }
+            finally
+            {
+                ArrayPool<byte>.Shared.Return(raw);
             }
         }
 
         /// <summary>Each row prefixed with filter type 1 (Sub), which suits smooth gradients.</summary>
-        private static byte[] Scanlines(Swatch swatch)
+        private static void Scanlines(Swatch swatch, byte[] raw)
         {
             var stride = swatch.Width * 3 + 1;
-            var raw = new byte[stride * swatch.Height];
             for (var y = 0; y < swatch.Height; y++)
             {
                 var row = y * stride;
@@ -45,41 +60,56 @@ namespace MaterialConverter.Preview
                     raw[row + 1 + x * 3 + c] = (byte)(value - left);
                 }
             }
-            return raw;
         }
 
         /// <summary>zlib framing (RFC 1950) around raw deflate, since netstandard2.1 has DeflateStream but not ZLibStream.</summary>
-        private static byte[] Compress(byte[] data)
+        private static void Compress(byte[] data, int length, Stream output)
         {
-            using (var output = new MemoryStream())
+            output.WriteByte(0x78);
+            output.WriteByte(0x9C);
+            using (var deflate = new DeflateStream(output, CompressionLevel.Optimal, true)) deflate.Write(data, 0, length);
+            // Adler-32 with the modulo taken once per 5,552 bytes, the most that cannot overflow 32 bits (RFC 1950's NMAX).
+            uint a = 1, b = 0;
+            for (var block = 0; block < length; block += 5552)
             {
-                output.WriteByte(0x78);
-                output.WriteByte(0x9C);
-                using (var deflate = new DeflateStream(output, CompressionLevel.Optimal, true)) deflate.Write(data, 0, data.Length);
-                uint a = 1, b = 0;
-                foreach (var d in data)
+                var end = Math.Min(length, block + 5552);
+                for (var i = block; i < end; i++)
                 {
-                    a = (a + d) % 65521;
-                    b = (b + a) % 65521;
+                    a += data[i];
+                    b += a;
                 }
-                var adler = new byte[4];
-                WriteBigEndian(adler, 0, (b << 16) | a);
-                output.Write(adler, 0, 4);
-                return output.ToArray();
+                a %= 65521;
+                b %= 65521;
             }
+            var adler = new byte[4];
+            WriteBigEndian(adler, 0, (b << 16) | a);
+            output.Write(adler, 0, 4);
         }
 
-        private static void Chunk(Stream png, string type, byte[] data)
+        private static void Chunk(MemoryStream png, string type, byte[] data, int offset, int count)
         {
-            var length = new byte[4];
-            WriteBigEndian(length, 0, (uint)data.Length);
-            png.Write(length, 0, 4);
-            var typeBytes = new byte[] { (byte)type[0], (byte)type[1], (byte)type[2], (byte)type[3] };
-            png.Write(typeBytes, 0, 4);
-            png.Write(data, 0, data.Length);
+            var start = BeginChunk(png, type);
+            png.Write(data, offset, count);
+            EndChunk(png, start);
+        }
+
+        /// <summary>Writes a chunk's length (filled in by <see cref="EndChunk"/>) and type; returns where the chunk starts.</summary>
+        private static long BeginChunk(MemoryStream png, string type)
+        {
+            var start = png.Position;
+            png.Write(new byte[4], 0, 4);
+            png.Write(new[] { (byte)type[0], (byte)type[1], (byte)type[2], (byte)type[3] }, 0, 4);
+            return start;
+        }
+
+        /// <summary>Fills in the length of the chunk begun at <paramref name="start"/> and appends its CRC over type and data.</summary>
+        private static void EndChunk(MemoryStream png, long start)
+        {
+            var end = png.Position;
+            var buffer = png.GetBuffer();
+            WriteBigEndian(buffer, (int)start, (uint)(end - start - 8));
             var crc = 0xFFFFFFFFu;
-            foreach (var t in typeBytes) crc = s_Crc[(crc ^ t) & 0xFF] ^ (crc >> 8);
-            foreach (var d in data) crc = s_Crc[(crc ^ d) & 0xFF] ^ (crc >> 8);
+            for (var i = (int)start + 4; i < end; i++) crc = s_Crc[(crc ^ buffer[i]) & 0xFF] ^ (crc >> 8);
             var crcBytes = new byte[4];
             WriteBigEndian(crcBytes, 0, crc ^ 0xFFFFFFFFu);
             png.Write(crcBytes, 0, 4);
