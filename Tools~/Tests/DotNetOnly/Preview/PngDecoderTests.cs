@@ -128,9 +128,11 @@ namespace MaterialConverter.Tests.Preview
             // filter bytes. A texture on disk can be any of these; the decoder must say so, never throw.
             var random = new Random(20261218);
             var outcomes = new int[3];
-            foreach (var colourType in new[] { 0, 2, 4, 6 })
+            foreach (var (colourType, paethOnly) in new[] { (0, false), (2, false), (4, false), (6, false), (2, true), (6, true) })
             {
-                var original = TestPng.Encode(24, 17, colourType, Samples(24, 17, new[] { 1, 0, 3, 0, 2, 0, 4 }[colourType], colourType), row => row % 5);
+                // Rows of every filter, and rows all Paeth (which the decoder takes two at a time).
+                Func<int, int> filters = paethOnly ? _ => 4 : row => row % 5;
+                var original = TestPng.Encode(24, 17, colourType, Samples(24, 17, new[] { 1, 0, 3, 0, 2, 0, 4 }[colourType], colourType), filters);
                 for (var round = 0; round < 400; round++)
                 {
                     var png = (byte[])original.Clone();
