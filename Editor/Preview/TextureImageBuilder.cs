@@ -1,4 +1,6 @@
 using System;
+using System.Numerics;
+using System.Runtime.InteropServices;
 
 namespace MaterialConverter.Preview
 {
@@ -59,11 +61,37 @@ namespace MaterialConverter.Preview
             if (m_Row >= m_Height) throw new InvalidOperationException("The image has only " + m_Height + " rows.");
             var y = m_Row++ / m_BlockHeight;
             if (y >= Height) return;
-            row = row.Slice(0, columns.Length);
-            for (var i = 0; i < row.Length; i++) columns[i] += row[i];
+            Accumulate(row.Slice(0, columns.Length), columns);
             if (m_Row % m_BlockHeight != 0) return;
             Fold(m_Reduced.AsSpan(y * Width * 4, Width * 4));
             Array.Clear(columns, 0, columns.Length);
+        }
+
+        /// <summary>
+        /// Adds each byte of <paramref name="row"/> to its column's sum: in vector lanes where the runtime has them (the
+        /// bytes widened twice to 32 bits), a byte at a time elsewhere (Mono runs <see cref="Vector{T}"/> in software).
+        /// </summary>
+        private static void Accumulate(ReadOnlySpan<byte> row, uint[] columns)
+        {
+            var i = 0;
+            if (Vector.IsHardwareAccelerated)
+            {
+                var bytes = MemoryMarshal.Cast<byte, Vector<byte>>(row);
+                var sums = MemoryMarshal.Cast<uint, Vector<uint>>(columns.AsSpan());
+                var quarter = Vector<uint>.Count;
+                for (; i + Vector<byte>.Count <= row.Length; i += Vector<byte>.Count)
+                {
+                    Vector.Widen(bytes[i / Vector<byte>.Count], out var low, out var high);
+                    Vector.Widen(low, out var first, out var second);
+                    Vector.Widen(high, out var third, out var fourth);
+                    var at = i / quarter;
+                    sums[at] += first;
+                    sums[at + 1] += second;
+                    sums[at + 2] += third;
+                    sums[at + 3] += fourth;
+                }
+            }
+            for (; i < row.Length; i++) columns[i] += row[i];
         }
 
         /// <summary>The column sums of one block of rows as a row of texels: each block's sum, rounded, over its pixels.</summary>
