@@ -1,8 +1,8 @@
 using System;
 using System.Globalization;
 using System.IO;
-using System.IO.Compression;
 using System.Text;
+using MaterialConverter.Tests;
 
 namespace MaterialConverter.Benchmarks
 {
@@ -97,68 +97,7 @@ namespace MaterialConverter.Benchmarks
                 pixels[o + 1] = (byte)(60 + ring * 2 + grain);
                 pixels[o + 2] = (byte)(30 + (x + index * 11) % 128 + grain);
             }
-            var raw = new byte[(stride + 1) * TextureSize];
-            for (var y = 0; y < TextureSize; y++)
-            {
-                var row = y * (stride + 1);
-                raw[row] = 4;
-                for (var i = 0; i < stride; i++)
-                {
-                    int a = i >= 3 ? pixels[y * stride + i - 3] : 0, b = y > 0 ? pixels[(y - 1) * stride + i] : 0, c = i >= 3 && y > 0 ? pixels[(y - 1) * stride + i - 3] : 0;
-                    int p = a + b - c, pa = Math.Abs(p - a), pb = Math.Abs(p - b), pc = Math.Abs(p - c);
-                    raw[row + 1 + i] = (byte)(pixels[y * stride + i] - (pa <= pb && pa <= pc ? a : pb <= pc ? b : c));
-                }
-            }
-            using (var png = new MemoryStream())
-            {
-                png.Write(new byte[] { 137, 80, 78, 71, 13, 10, 26, 10 });
-                var header = new byte[13];
-                BigEndian(header, 0, TextureSize);
-                BigEndian(header, 4, TextureSize);
-                header[8] = 8;
-                header[9] = 2;
-                Chunk(png, "IHDR", header);
-                using (var compressed = new MemoryStream())
-                {
-                    using (var zlib = new ZLibStream(compressed, CompressionLevel.Optimal, true)) zlib.Write(raw);
-                    Chunk(png, "IDAT", compressed.ToArray());
-                }
-                Chunk(png, "IEND", Array.Empty<byte>());
-                return png.ToArray();
-            }
-        }
-
-        private static void Chunk(Stream png, string type, byte[] data)
-        {
-            var length = new byte[4];
-            BigEndian(length, 0, (uint)data.Length);
-            png.Write(length);
-            var typed = new byte[4 + data.Length];
-            Encoding.ASCII.GetBytes(type, 0, 4, typed, 0);
-            data.CopyTo(typed, 4);
-            png.Write(typed);
-            var crc = new byte[4];
-            BigEndian(crc, 0, Crc32(typed));
-            png.Write(crc);
-        }
-
-        private static uint Crc32(byte[] bytes)
-        {
-            var crc = 0xFFFFFFFFu;
-            foreach (var b in bytes)
-            {
-                crc ^= b;
-                for (var k = 0; k < 8; k++) crc = (crc & 1) != 0 ? 0xEDB88320u ^ (crc >> 1) : crc >> 1;
-            }
-            return crc ^ 0xFFFFFFFFu;
-        }
-
-        private static void BigEndian(byte[] buffer, int offset, uint value)
-        {
-            buffer[offset] = (byte)(value >> 24);
-            buffer[offset + 1] = (byte)(value >> 16);
-            buffer[offset + 2] = (byte)(value >> 8);
-            buffer[offset + 3] = (byte)value;
+            return TestPng.Encode(TextureSize, TextureSize, 2, pixels, _ => 4);
         }
     }
 }
